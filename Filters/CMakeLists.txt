@@ -1,0 +1,18 @@
+# The module of vtkErrorBoundedRemesh. The VTK-free core (Core/) is compiled into the same library;
+# its headers stay private. The same file serves the VTK build and the ParaView plugin build.
+set(ebr_core_sources
+  Core/ebrMesh.cxx
+  Core/ebrRemesher.cxx)
+set(ebr_core_headers
+  Core/ebrGeometry.h
+  Core/ebrMesh.h
+  Core/ebrRemesher.h)
+
+vtk_module_add_module(ErrorBoundedRemesh::Filters
+  CLASSES vtkErrorBoundedRemesh
+  SOURCES ${ebr_core_sources}
+  PRIVATE_HEADERS ${ebr_core_headers})
+vtk_module_include(ErrorBoundedRemesh::Filters
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+vtk_module_link(ErrorBoundedRemesh::Filters
+  PRIVATE Eigen3::Eigen)

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ebrGeometry.h
+ * @brief Small exact-enough geometric kernels of the remesher: point-triangle distance, angles.
+ */
+#ifndef ebrGeometry_h
+#define ebrGeometry_h
+
+#include <algorithm>
+#include <cmath>
+
+#include "ebrMesh.h"
+
+namespace ebr
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double RadToDeg = 180.0 / Pi;
+
+/// Closest point to p on segment [a, b].
+inline Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  Vec3 ab = b - a;
+  double l2 = ab.squaredNorm();
+  if (l2 <= 0.0)
+    return a;
+  double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+/**
+ * Closest point to p on triangle (a, b, c), by Voronoi regions of the vertices and edges; a degenerate
+ * (collinear) triangle is treated as the union of its edges. Returns the squared distance; `out` gets
+ * the closest point.
+ */
+inline double closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& out)
+{
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const Vec3 n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  const double scale = std::max(ab.squaredNorm(), ac.squaredNorm());
+  if (!(n2 > 1e-24 * scale * scale))
+  {
+    // collinear or tiny: closest of the three edges
+    Vec3 q1 = closestOnSegment(p, a, b), q2 = closestOnSegment(p, b, c), q3 = closestOnSegment(p, c, a);
+    double d1 = (p - q1).squaredNorm(), d2 = (p - q2).squaredNorm(), d3 = (p - q3).squaredNorm();
+    if (d1 <= d2 && d1 <= d3)
+    {
+      out = q1;
+      return d1;
+    }
+    if (d2 <= d3)
+    {
+      out = q2;
+      return d2;
+    }
+    out = q3;
+    return d3;
+  }
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    out = a;
+    return ap.squaredNorm();
+  }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    out = b;
+    return bp.squaredNorm();
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    out = a + (d1 / (d1 - d3)) * ab;
+    return (p - out).squaredNorm();
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    out = c;
+    return cp.squaredNorm();
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    out = a + (d2 / (d2 - d6)) * ac;
+    return (p - out).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    out = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    return (p - out).squaredNorm();
+  }
+  // inside: distance to the plane
+  const double dist = n.dot(ap);
+  out = p - (dist / n2) * n;
+  return dist * dist / n2;
+}
+
+inline double distanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  Vec3 q;
+  return std::sqrt(closestOnTriangle(p, a, b, c, q));
+}
+
+/// Interior angle at a of triangle (a, b, c), in degrees; 0 for a degenerate corner.
+inline double angleAt(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  Vec3 u = b - a, v = c - a;
+  double s = u.cross(v).norm(), co = u.dot(v);
+  if (s == 0.0 && co == 0.0)
+    return 0.0;
+  return std::atan2(s, co) * RadToDeg;
+}
+
+/// Smallest interior angle of the triangle, in degrees (0 when degenerate).
+inline double minAngle(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  double a0 = angleAt(a, b, c), a1 = angleAt(b, c, a);
+  double a2 = 180.0 - a0 - a1;
+  if (a0 == 0.0 || a1 == 0.0)
+    return 0.0;
+  return std::max(0.0, std::min({ a0, a1, a2 }));
+}
+
+/// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
+inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  double l = std::max({ (a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm() });
+  return std::sqrt(l / 3.0);
+}
+} // namespace ebr
+
+#endif

@@ -1,0 +1,828 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ebrMesh.h"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace ebr
+{
+namespace
+{
+struct UnionFind
+{
+  std::vector<int> Parent;
+  explicit UnionFind(int n)
+    : Parent(n)
+  {
+    std::iota(Parent.begin(), Parent.end(), 0);
+  }
+  int find(int x)
+  {
+    while (Parent[x] != x)
+    {
+      Parent[x] = Parent[Parent[x]];
+      x = Parent[x];
+    }
+    return x;
+  }
+  void unite(int a, int b)
+  {
+    a = find(a);
+    b = find(b);
+    if (a != b)
+    {
+      // smaller root wins: keeps the result independent of the order of unions
+      if (a < b)
+        Parent[b] = a;
+      else
+        Parent[a] = b;
+    }
+  }
+};
+
+struct EdgeUse
+{
+  int A, B; // sorted vertex ids
+  int Face, Corner;
+  bool operator<(const EdgeUse& o) const
+  {
+    if (A != o.A)
+      return A < o.A;
+    if (B != o.B)
+      return B < o.B;
+    if (Face != o.Face)
+      return Face < o.Face;
+    return Corner < o.Corner;
+  }
+};
+} // namespace
+
+// ------------------------------------------------------------------------------------------------
+Mesh::BuildReport Mesh::fromTriangles(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& trisIn)
+{
+  *this = Mesh();
+  BuildReport rep;
+
+  // 1. Drop faces that repeat a vertex; they carry no area and no manifold structure.
+  std::vector<std::array<int, 3>> tris;
+  tris.reserve(trisIn.size());
+  for (const auto& t : trisIn)
+  {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      ++rep.degenerateFaces;
+      continue;
+    }
+    tris.push_back(t);
+  }
+  const int nf = static_cast<int>(tris.size());
+
+  // 2. Edge uses, sorted: edges with more than two faces are non-manifold.
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * tris.size());
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      int a = tris[f][k], b = tris[f][(k + 1) % 3];
+      uses.push_back({ std::min(a, b), std::max(a, b), f, k });
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  // neighbour of (face, corner-edge) across that edge, or Invalid
+  std::vector<int> across(3 * nf, Invalid);
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i;
+    while (j < uses.size() && uses[j].A == uses[i].A && uses[j].B == uses[i].B)
+      ++j;
+    if (j - i > 2)
+    {
+      if (rep.nonManifoldEdges == 0)
+      {
+        rep.exampleEdge[0] = uses[i].A;
+        rep.exampleEdge[1] = uses[i].B;
+      }
+      ++rep.nonManifoldEdges;
+    }
+    else if (j - i == 2)
+    {
+      across[3 * uses[i].Face + uses[i].Corner] = 3 * uses[i + 1].Face + uses[i + 1].Corner;
+      across[3 * uses[i + 1].Face + uses[i + 1].Corner] = 3 * uses[i].Face + uses[i].Corner;
+    }
+    i = j;
+  }
+  if (rep.nonManifoldEdges > 0)
+  {
+    std::ostringstream s;
+    s << rep.nonManifoldEdges << " non-manifold edge(s) (more than two faces share an edge), e.g. the edge"
+      << " between points " << rep.exampleEdge[0] << " and " << rep.exampleEdge[1];
+    rep.ok = false;
+    rep.message = s.str();
+    return rep;
+  }
+
+  // 3. Consistent orientation, breadth first from the lowest unvisited face of each component.
+  //    An edge whose two faces cannot agree becomes a seam (only on non-orientable surfaces).
+  std::vector<int8_t> flipped(nf, -1);
+  auto directed = [&](int f, int k, int& a, int& b) {
+    a = tris[f][k];
+    b = tris[f][(k + 1) % 3];
+    if (flipped[f] == 1)
+      std::swap(a, b);
+  };
+  std::vector<int> queue;
+  for (int seed = 0; seed < nf; ++seed)
+  {
+    if (flipped[seed] != -1)
+      continue;
+    flipped[seed] = 0;
+    queue.assign(1, seed);
+    for (size_t qi = 0; qi < queue.size(); ++qi)
+    {
+      int f = queue[qi];
+      for (int k = 0; k < 3; ++k)
+      {
+        int other = across[3 * f + k];
+        if (other == Invalid)
+          continue;
+        int g = other / 3, m = other % 3;
+        int a, b;
+        directed(f, k, a, b);
+        int ga = tris[g][m]; // raw direction of g along the edge is ga -> next
+        bool sameRaw = (ga == a);
+        int8_t want = sameRaw ? 1 : 0;
+        if (flipped[g] == -1)
+        {
+          flipped[g] = want;
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    if (flipped[f] == 1)
+    {
+      ++rep.reorientedFaces;
+      std::swap(tris[f][1], tris[f][2]);
+    }
+  }
+  // A seam edge is one whose two (now oriented) faces traverse it in the same direction.
+  std::vector<uint8_t> seamEdge(3 * nf, 0);
+  {
+    uses.clear();
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k)
+      {
+        int a = tris[f][k], b = tris[f][(k + 1) % 3];
+        uses.push_back({ std::min(a, b), std::max(a, b), f, k });
+      }
+    std::sort(uses.begin(), uses.end());
+    std::fill(across.begin(), across.end(), Invalid);
+    for (size_t i = 0; i + 1 < uses.size(); ++i)
+    {
+      if (uses[i].A == uses[i + 1].A && uses[i].B == uses[i + 1].B)
+      {
+        int f = uses[i].Face, k = uses[i].Corner, g = uses[i + 1].Face, m = uses[i + 1].Corner;
+        across[3 * f + k] = 3 * g + m;
+        across[3 * g + m] = 3 * f + k;
+        if (tris[f][k] == tris[g][m]) // same direction: orientation conflict
+        {
+          seamEdge[3 * f + k] = seamEdge[3 * g + m] = 1;
+          ++rep.seamEdges;
+        }
+        ++i;
+      }
+    }
+  }
+
+  // 4. Vertex fans: corners joined across manifold, non-seam edges form one vertex copy. Joining
+  //    across seams too tells pinched (non-manifold) vertices apart from cut ones.
+  UnionFind copies(3 * nf), fans(3 * nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      int other = across[3 * f + k];
+      if (other == Invalid || other < 3 * f + k)
+        continue;
+      int g = other / 3, m = other % 3;
+      int a = tris[f][k], b = tris[f][(k + 1) % 3];
+      // corners of a and b in g
+      int ga = (tris[g][m] == a) ? m : (m + 1) % 3;
+      int gb = (tris[g][m] == b) ? m : (m + 1) % 3;
+      int fa = k, fb = (k + 1) % 3;
+      fans.unite(3 * f + fa, 3 * g + ga);
+      fans.unite(3 * f + fb, 3 * g + gb);
+      if (!seamEdge[3 * f + k])
+      {
+        copies.unite(3 * f + fa, 3 * g + ga);
+        copies.unite(3 * f + fb, 3 * g + gb);
+      }
+    }
+  }
+  // count fans per input vertex
+  {
+    std::vector<std::pair<int, int>> vf; // (vertex, fan root)
+    vf.reserve(3 * nf);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k)
+        vf.emplace_back(tris[f][k], fans.find(3 * f + k));
+    std::sort(vf.begin(), vf.end());
+    vf.erase(std::unique(vf.begin(), vf.end()), vf.end());
+    for (size_t i = 1; i < vf.size(); ++i)
+    {
+      if (vf[i].first == vf[i - 1].first && (i < 2 || vf[i - 2].first != vf[i].first))
+      {
+        if (rep.nonManifoldVertices == 0)
+          rep.exampleVertex = vf[i].first;
+        ++rep.nonManifoldVertices;
+      }
+    }
+  }
+  if (rep.nonManifoldVertices > 0)
+  {
+    std::ostringstream s;
+    s << rep.nonManifoldVertices << " non-manifold vertex/vertices (faces around a point form more than"
+      << " one fan), e.g. point " << rep.exampleVertex;
+    rep.ok = false;
+    rep.message = s.str();
+    return rep;
+  }
+
+  // 5. New vertex ids: one per (input vertex, copy), ordered by input id then copy root.
+  std::vector<std::pair<int, int>> vc;
+  vc.reserve(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      vc.emplace_back(tris[f][k], copies.find(3 * f + k));
+  std::sort(vc.begin(), vc.end());
+  vc.erase(std::unique(vc.begin(), vc.end()), vc.end());
+  std::vector<int> cornerVertex(3 * nf);
+  {
+    // map root -> new id via binary search in vc
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k)
+      {
+        std::pair<int, int> key(tris[f][k], copies.find(3 * f + k));
+        cornerVertex[3 * f + k] =
+          static_cast<int>(std::lower_bound(vc.begin(), vc.end(), key) - vc.begin());
+      }
+  }
+  for (const auto& p : vc)
+  {
+    newVertex(points[p.first], p.first);
+  }
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (seamEdge[3 * f + k])
+      {
+        VLocked[cornerVertex[3 * f + k]] = 1;
+        VLocked[cornerVertex[3 * f + (k + 1) % 3]] = 1;
+      }
+
+  // 6. Halfedges. Edge ids in order of first use; each directed edge may appear once.
+  std::vector<std::array<int, 3>> key3; // (min, max, edge id)
+  {
+    std::vector<std::array<int, 3>> und;
+    und.reserve(3 * nf);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k)
+      {
+        int a = cornerVertex[3 * f + k], b = cornerVertex[3 * f + (k + 1) % 3];
+        und.push_back({ std::min(a, b), std::max(a, b), 3 * f + k });
+      }
+    std::sort(und.begin(), und.end());
+    std::vector<int> cornerHalfedge(3 * nf, Invalid);
+    for (size_t i = 0; i < und.size();)
+    {
+      size_t j = i;
+      while (j < und.size() && und[j][0] == und[i][0] && und[j][1] == und[i][1])
+        ++j;
+      int h = newEdge(und[i][0], und[i][1]); // h: min -> max
+      for (size_t u = i; u < j; ++u)
+      {
+        int c = und[u][2];
+        int a = cornerVertex[c];
+        int hh = (a == und[i][0]) ? h : (h ^ 1);
+        if (HFace[hh] != Invalid || cornerHalfedge[c] != Invalid)
+        {
+          *this = Mesh();
+          rep.ok = false;
+          rep.message = "faces could not be oriented consistently (an edge is used twice in the same"
+                        " direction after orientation); the surface is not a valid 2-manifold";
+          return rep;
+        }
+        cornerHalfedge[c] = hh;
+        HFace[hh] = c / 3; // placeholder face id, fixed below
+      }
+      i = j;
+    }
+    for (int f = 0; f < nf; ++f)
+    {
+      int fid = newFace();
+      int h0 = cornerHalfedge[3 * f], h1 = cornerHalfedge[3 * f + 1], h2 = cornerHalfedge[3 * f + 2];
+      link(h0, h1);
+      link(h1, h2);
+      link(h2, h0);
+      HFace[h0] = HFace[h1] = HFace[h2] = fid;
+      FHalfedge[fid] = h0;
+    }
+  }
+  // boundary halfedges: link each to the boundary halfedge leaving its target
+  const int nh = halfedgeCapacity();
+  std::vector<int> boundaryOut(vertexCapacity(), Invalid);
+  for (int h = 0; h < nh; ++h)
+  {
+    if (HFace[h] == Invalid)
+      boundaryOut[from(h)] = h;
+    else if (VOut[from(h)] == Invalid)
+      VOut[from(h)] = h;
+  }
+  for (int h = 0; h < nh; ++h)
+  {
+    if (HFace[h] == Invalid)
+      link(h, boundaryOut[to(h)]);
+  }
+  for (int v = 0; v < vertexCapacity(); ++v)
+    if (boundaryOut[v] != Invalid)
+      VOut[v] = boundaryOut[v];
+  return rep;
+}
+
+// ------------------------------------------------------------------------------------------------
+int Mesh::newVertex(const Vec3& p, int orig)
+{
+  VPos.push_back(p);
+  VOut.push_back(Invalid);
+  VOrig.push_back(orig);
+  VDeleted.push_back(0);
+  VLocked.push_back(0);
+  ++NumV;
+  return static_cast<int>(VPos.size()) - 1;
+}
+
+int Mesh::newEdge(int a, int b)
+{
+  int h = static_cast<int>(HTo.size());
+  HTo.push_back(b);
+  HTo.push_back(a);
+  for (int i = 0; i < 2; ++i)
+  {
+    HNext.push_back(Invalid);
+    HPrev.push_back(Invalid);
+    HFace.push_back(Invalid);
+  }
+  EDeleted.push_back(0);
+  ++NumE;
+  return h;
+}
+
+int Mesh::newFace()
+{
+  FHalfedge.push_back(Invalid);
+  FVersion.push_back(0);
+  FDeleted.push_back(0);
+  ++NumF;
+  return static_cast<int>(FHalfedge.size()) - 1;
+}
+
+// ------------------------------------------------------------------------------------------------
+std::array<int, 3> Mesh::faceHalfedges(int f) const
+{
+  int h = FHalfedge[f];
+  return { h, HNext[h], HNext[HNext[h]] };
+}
+
+std::array<int, 3> Mesh::faceVertices(int f) const
+{
+  int h = FHalfedge[f];
+  return { HTo[HPrev[h]], HTo[h], HTo[HNext[h]] };
+}
+
+int Mesh::valence(int v) const
+{
+  int h = VOut[v];
+  if (h == Invalid)
+    return 0;
+  int n = 0, s = h;
+  do
+  {
+    ++n;
+    h = rotate(h);
+  } while (h != s);
+  return n;
+}
+
+void Mesh::outgoing(int v, std::vector<int>& out) const
+{
+  out.clear();
+  int h = VOut[v];
+  if (h == Invalid)
+    return;
+  int s = h;
+  do
+  {
+    out.push_back(h);
+    h = rotate(h);
+  } while (h != s);
+}
+
+void Mesh::vertexFaces(int v, std::vector<int>& out) const
+{
+  out.clear();
+  int h = VOut[v];
+  if (h == Invalid)
+    return;
+  int s = h;
+  do
+  {
+    if (HFace[h] != Invalid)
+      out.push_back(HFace[h]);
+    h = rotate(h);
+  } while (h != s);
+}
+
+int Mesh::findHalfedge(int a, int b) const
+{
+  int h = VOut[a];
+  if (h == Invalid)
+    return Invalid;
+  int s = h;
+  do
+  {
+    if (HTo[h] == b)
+      return h;
+    h = rotate(h);
+  } while (h != s);
+  return Invalid;
+}
+
+int Mesh::boundaryLoopLength(int h, int limit) const
+{
+  int n = 0, s = h;
+  do
+  {
+    ++n;
+    h = HNext[h];
+  } while (h != s && n <= limit);
+  return n;
+}
+
+void Mesh::adjustOutgoing(int v)
+{
+  int h = VOut[v];
+  if (h == Invalid)
+    return;
+  int s = h;
+  do
+  {
+    if (HFace[h] == Invalid)
+    {
+      VOut[v] = h;
+      return;
+    }
+    h = rotate(h);
+  } while (h != s);
+}
+
+// ------------------------------------------------------------------------------------------------
+bool Mesh::isCollapseOk(int h) const
+{
+  if (EDeleted[h >> 1])
+    return false;
+  const int o = h ^ 1;
+  const int v0 = HTo[o], v1 = HTo[h];
+  if (VLocked[v0])
+    return false;
+  int vl = Invalid, vr = Invalid;
+  if (HFace[h] != Invalid)
+  {
+    int h1 = HNext[h], h2 = HNext[h1];
+    vl = HTo[h1];
+    if (HFace[h1 ^ 1] == Invalid && HFace[h2 ^ 1] == Invalid)
+      return false;
+  }
+  if (HFace[o] != Invalid)
+  {
+    int o1 = HNext[o], o2 = HNext[o1];
+    vr = HTo[o1];
+    if (HFace[o1 ^ 1] == Invalid && HFace[o2 ^ 1] == Invalid)
+      return false;
+  }
+  if (vl == vr)
+    return false;
+  const bool b0 = isBoundaryVertex(v0), b1 = isBoundaryVertex(v1);
+  const bool be = isBoundaryEdge(h >> 1);
+  if (b0 && b1 && !be)
+    return false;
+  if (be)
+  {
+    int bh = HFace[h] == Invalid ? h : o;
+    if (boundaryLoopLength(bh, 4) <= 3)
+      return false;
+  }
+  // an interior vertex of valence 3 beside the edge would drop to valence 2
+  if (vl != Invalid && !isBoundaryVertex(vl) && valence(vl) <= 3)
+    return false;
+  if (vr != Invalid && !isBoundaryVertex(vr) && valence(vr) <= 3)
+    return false;
+  // link condition: the common neighbours of v0 and v1 are exactly vl and vr
+  int a = VOut[v0], sa = a;
+  do
+  {
+    int w = HTo[a];
+    if (w != v1 && w != vl && w != vr)
+    {
+      int b = VOut[v1], sb = b;
+      do
+      {
+        if (HTo[b] == w)
+          return false;
+        b = rotate(b);
+      } while (b != sb);
+    }
+    a = rotate(a);
+  } while (a != sa);
+  return true;
+}
+
+void Mesh::collapse(int h)
+{
+  const int o = h ^ 1;
+  const int v0 = HTo[o], v1 = HTo[h];
+  const int hn = HNext[h], hp = HPrev[h], on = HNext[o], op = HPrev[o];
+  const int fh = HFace[h], fo = HFace[o];
+
+  // halfedges into v0 now end at v1
+  {
+    int g = VOut[v0], s = g;
+    do
+    {
+      HTo[g ^ 1] = v1;
+      g = rotate(g);
+    } while (g != s);
+  }
+  // take the edge out of both loops
+  link(hp, hn);
+  link(op, on);
+  if (fh != Invalid)
+    FHalfedge[fh] = hn;
+  if (fo != Invalid)
+    FHalfedge[fo] = on;
+  if (VOut[v1] == o)
+    VOut[v1] = hn;
+  adjustOutgoing(v1);
+  VOut[v0] = Invalid;
+  VDeleted[v0] = 1;
+  --NumV;
+  EDeleted[h >> 1] = 1;
+  --NumE;
+  // the faces of the edge are now two-sided loops
+  if (fh != Invalid && HNext[HNext[hn]] == hn)
+    removeLoop(hn);
+  if (fo != Invalid && HNext[HNext[on]] == on)
+    removeLoop(on);
+  // every face around v1 changed
+  int g = VOut[v1], s = g;
+  do
+  {
+    if (HFace[g] != Invalid)
+      ++FVersion[HFace[g]];
+    g = rotate(g);
+  } while (g != s);
+}
+
+void Mesh::removeLoop(int h0)
+{
+  const int h1 = HNext[h0];
+  const int o0 = h0 ^ 1, o1 = h1 ^ 1;
+  const int va = HTo[h0], vb = HTo[h1];
+  const int fh = HFace[h0], fo = HFace[o0];
+  // h1 replaces o0 in the loop on the other side
+  link(h1, HNext[o0]);
+  link(HPrev[o0], h1);
+  HFace[h1] = fo;
+  VOut[va] = h1;
+  adjustOutgoing(va);
+  VOut[vb] = o1;
+  adjustOutgoing(vb);
+  if (fo != Invalid && FHalfedge[fo] == o0)
+    FHalfedge[fo] = h1;
+  FDeleted[fh] = 1;
+  --NumF;
+  EDeleted[h0 >> 1] = 1;
+  --NumE;
+}
+
+// ------------------------------------------------------------------------------------------------
+bool Mesh::isFlipOk(int e) const
+{
+  if (EDeleted[e] || isBoundaryEdge(e))
+    return false;
+  const int h = 2 * e, o = h ^ 1;
+  const int va = HTo[o], vb = HTo[h];
+  const int vc = HTo[HNext[h]], vd = HTo[HNext[o]];
+  if (vc == vd)
+    return false;
+  if (findHalfedge(vc, vd) != Invalid)
+    return false;
+  auto minValence = [&](int v) { return isBoundaryVertex(v) ? 2 : 3; };
+  if (valence(va) <= minValence(va) || valence(vb) <= minValence(vb))
+    return false;
+  return true;
+}
+
+void Mesh::flip(int e)
+{
+  const int a0 = 2 * e, b0 = a0 ^ 1;
+  const int a1 = HNext[a0], a2 = HNext[a1];
+  const int b1 = HNext[b0], b2 = HNext[b1];
+  const int va0 = HTo[a0], va1 = HTo[a1];
+  const int vb0 = HTo[b0], vb1 = HTo[b1];
+  const int fa = HFace[a0], fb = HFace[b0];
+  HTo[a0] = va1;
+  HTo[b0] = vb1;
+  link(a0, a2);
+  link(a2, b1);
+  link(b1, a0);
+  link(b0, b2);
+  link(b2, a1);
+  link(a1, b0);
+  HFace[a1] = fb;
+  HFace[b1] = fa;
+  FHalfedge[fa] = a0;
+  FHalfedge[fb] = b0;
+  if (VOut[va0] == b0)
+    VOut[va0] = a1;
+  if (VOut[vb0] == a0)
+    VOut[vb0] = b1;
+  ++FVersion[fa];
+  ++FVersion[fb];
+}
+
+int Mesh::split(int e, const Vec3& p)
+{
+  LastNewFaces.clear();
+  const int h0 = 2 * e, o0 = h0 ^ 1;
+  const int vb = HTo[h0];
+  const int fh = HFace[h0], fo = HFace[o0];
+  const int hn = HNext[h0], hp = HPrev[h0], on = HNext[o0], op = HPrev[o0];
+  const int v = newVertex(p, Invalid);
+  const int t1 = newEdge(v, vb), o1 = t1 ^ 1; // t1: v -> vb
+  HTo[h0] = v;                               // h0: va -> v, o0: v -> va
+  if (fh != Invalid)
+  {
+    const int vc = HTo[hn];
+    const int ea = newEdge(v, vc), eb = ea ^ 1;
+    const int f2 = newFace();
+    link(h0, ea);
+    link(ea, hp);
+    link(hp, h0);
+    HFace[ea] = fh;
+    FHalfedge[fh] = h0;
+    link(t1, hn);
+    link(hn, eb);
+    link(eb, t1);
+    HFace[t1] = HFace[hn] = HFace[eb] = f2;
+    FHalfedge[f2] = t1;
+    LastNewFaces.push_back(f2);
+    ++FVersion[fh];
+  }
+  else
+  {
+    link(h0, t1);
+    link(t1, hn);
+  }
+  if (fo != Invalid)
+  {
+    const int vd = HTo[on];
+    const int ec = newEdge(v, vd), ed = ec ^ 1;
+    const int f3 = newFace();
+    link(o0, on);
+    link(on, ed);
+    link(ed, o0);
+    HFace[ed] = fo;
+    FHalfedge[fo] = o0;
+    link(o1, ec);
+    link(ec, op);
+    link(op, o1);
+    HFace[o1] = HFace[ec] = HFace[op] = f3;
+    FHalfedge[f3] = o1;
+    LastNewFaces.push_back(f3);
+    ++FVersion[fo];
+  }
+  else
+  {
+    link(op, o1);
+    link(o1, o0);
+  }
+  VOut[v] = (fo == Invalid) ? o0 : t1;
+  if (VOut[vb] == o0)
+    VOut[vb] = o1;
+  return v;
+}
+
+// ------------------------------------------------------------------------------------------------
+std::string Mesh::validate() const
+{
+  std::ostringstream err;
+  const int nh = halfedgeCapacity();
+  int liveV = 0, liveF = 0, liveE = 0;
+  for (int h = 0; h < nh; ++h)
+  {
+    if (EDeleted[h >> 1])
+      continue;
+    if (HNext[h] == Invalid || HPrev[h] == Invalid)
+      return (err << "halfedge " << h << " has no next/prev", err.str());
+    if (EDeleted[HNext[h] >> 1])
+      return (err << "halfedge " << h << " links to deleted halfedge " << HNext[h], err.str());
+    if (HPrev[HNext[h]] != h)
+      return (err << "prev(next(" << h << ")) != " << h, err.str());
+    if (HTo[HPrev[h]] != from(h))
+      return (err << "halfedge " << h << " does not start where its prev ends", err.str());
+    if (HTo[h] == from(h))
+      return (err << "halfedge " << h << " is a loop at vertex " << HTo[h], err.str());
+    if (VDeleted[HTo[h]])
+      return (err << "halfedge " << h << " points to deleted vertex " << HTo[h], err.str());
+    if (HFace[h] != Invalid)
+    {
+      if (FDeleted[HFace[h]])
+        return (err << "halfedge " << h << " has deleted face " << HFace[h], err.str());
+      if (HNext[HNext[HNext[h]]] != h)
+        return (err << "face " << HFace[h] << " is not a triangle", err.str());
+      if (HFace[HNext[h]] != HFace[h])
+        return (err << "face loop of halfedge " << h << " mixes faces", err.str());
+    }
+    else if (HFace[HNext[h]] != Invalid)
+      return (err << "boundary halfedge " << h << " continues into a face", err.str());
+    if (HFace[h] == Invalid && HFace[h ^ 1] == Invalid)
+      return (err << "edge " << (h >> 1) << " has no face", err.str());
+  }
+  for (int e = 0; e < edgeCapacity(); ++e)
+    liveE += EDeleted[e] ? 0 : 1;
+  for (int f = 0; f < faceCapacity(); ++f)
+  {
+    if (FDeleted[f])
+      continue;
+    ++liveF;
+    int h = FHalfedge[f];
+    if (EDeleted[h >> 1] || HFace[h] != f)
+      return (err << "face " << f << " has a bad halfedge", err.str());
+    auto fv = faceVertices(f);
+    if (fv[0] == fv[1] || fv[1] == fv[2] || fv[0] == fv[2])
+      return (err << "face " << f << " repeats a vertex", err.str());
+  }
+  std::vector<int> out, mark(vertexCapacity(), -1);
+  for (int v = 0; v < vertexCapacity(); ++v)
+  {
+    if (VDeleted[v])
+      continue;
+    ++liveV;
+    int h = VOut[v];
+    if (h == Invalid)
+      continue;
+    if (EDeleted[h >> 1] || from(h) != v)
+      return (err << "vertex " << v << " has a bad outgoing halfedge", err.str());
+    outgoing(v, out);
+    if (static_cast<int>(out.size()) > nh)
+      return (err << "vertex " << v << " does not close its fan", err.str());
+    int boundaries = 0;
+    for (int g : out)
+    {
+      if (from(g) != v)
+        return (err << "rotation around vertex " << v << " leaves it", err.str());
+      if (HFace[g] == Invalid)
+        ++boundaries;
+      if (mark[HTo[g]] == v)
+        return (err << "two edges join vertices " << v << " and " << HTo[g], err.str());
+      mark[HTo[g]] = v;
+    }
+    if (boundaries > 1)
+      return (err << "vertex " << v << " is non-manifold (" << boundaries << " boundary gaps)", err.str());
+    if (boundaries == 1 && HFace[h] != Invalid)
+      return (err << "boundary vertex " << v << " does not point at its boundary halfedge", err.str());
+  }
+  // every live halfedge must be reachable by rotation around its origin
+  std::vector<uint8_t> seen(nh, 0);
+  for (int v = 0; v < vertexCapacity(); ++v)
+  {
+    if (VDeleted[v] || VOut[v] == Invalid)
+      continue;
+    outgoing(v, out);
+    for (int g : out)
+      seen[g] = 1;
+  }
+  for (int h = 0; h < nh; ++h)
+    if (!EDeleted[h >> 1] && !seen[h])
+      return (err << "halfedge " << h << " is not in the fan of vertex " << from(h)
+                  << " (non-manifold vertex)",
+        err.str());
+  if (liveV != NumV || liveF != NumF || liveE != NumE)
+    return (err << "element counts out of date", err.str());
+  return std::string();
+}
+} // namespace ebr

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ebrMesh.h
+ * @brief Compact half-edge triangle mesh used by the error-bounded remesher (no VTK).
+ *
+ * Storage (pmp-library style): halfedges live in pairs, the twin of `h` is `h ^ 1` and its edge is
+ * `h >> 1`. A halfedge stores the vertex it points to, the next and previous halfedge of its loop and
+ * its face (`Invalid` on a boundary). Every vertex stores one outgoing halfedge; for a boundary vertex it
+ * is the outgoing *boundary* halfedge, so `isBoundary(v)` is O(1).
+ *
+ * Deleted elements are tombstones (`isDeleted*`), ids are never reused during a run; faces are
+ * append-only so that a face id together with its version identifies one geometric triangle.
+ *
+ * Invariants (checked by validate()):
+ *  - next/prev are inverse, twins point at each other's origin, loops of faces have length 3;
+ *  - the outgoing halfedge of a vertex starts at it and is a boundary one if the vertex has any;
+ *  - every vertex is manifold: rotating around it visits all of its outgoing halfedges;
+ *  - no two edges join the same pair of vertices and no face repeats a vertex.
+ */
+#ifndef ebrMesh_h
+#define ebrMesh_h
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry> // cross products
+
+namespace ebr
+{
+using Vec3 = Eigen::Vector3d;
+constexpr int Invalid = -1;
+
+class Mesh
+{
+public:
+  // ---- construction ----------------------------------------------------------------------------
+  /// Result of fromTriangles(); `ok == false` leaves the mesh empty and says why in `message`.
+  struct BuildReport
+  {
+    bool ok = true;
+    std::string message;
+    int nonManifoldEdges = 0;   ///< edges with more than two incident faces
+    int nonManifoldVertices = 0; ///< vertices whose faces form more than one fan
+    int exampleEdge[2] = { Invalid, Invalid };
+    int exampleVertex = Invalid;
+    int seamEdges = 0;           ///< edges where no consistent orientation exists (non-orientable)
+    int reorientedFaces = 0;     ///< input faces whose orientation was reversed to be consistent
+    int degenerateFaces = 0;     ///< faces with a repeated vertex index, dropped
+  };
+
+  /**
+   * Builds the mesh from an indexed triangle list. Faces are re-oriented consistently per component
+   * (breadth first from the lowest face id). Where that is impossible (a non-orientable surface) the
+   * offending edges become "seams": the surface is cut there, the vertices on the cut are duplicated and
+   * marked locked, and `originalVertex()` maps every copy back to its input id so the output can be
+   * glued back together. Non-manifold edges or vertices make the build fail.
+   */
+  BuildReport fromTriangles(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris);
+
+  // ---- sizes and status ------------------------------------------------------------------------
+  int vertexCapacity() const { return static_cast<int>(VPos.size()); }
+  int faceCapacity() const { return static_cast<int>(FHalfedge.size()); }
+  int halfedgeCapacity() const { return static_cast<int>(HTo.size()); }
+  int edgeCapacity() const { return halfedgeCapacity() / 2; }
+  int numVertices() const { return NumV; }
+  int numFaces() const { return NumF; }
+  int numEdges() const { return NumE; }
+
+  bool isDeletedVertex(int v) const { return VDeleted[v] != 0; }
+  bool isDeletedFace(int f) const { return FDeleted[f] != 0; }
+  bool isDeletedEdge(int e) const { return EDeleted[e] != 0; }
+
+  // ---- connectivity ----------------------------------------------------------------------------
+  static int twin(int h) { return h ^ 1; }
+  static int edge(int h) { return h >> 1; }
+  static int edgeHalfedge(int e, int i = 0) { return 2 * e + i; }
+  int to(int h) const { return HTo[h]; }
+  int from(int h) const { return HTo[h ^ 1]; }
+  int next(int h) const { return HNext[h]; }
+  int prev(int h) const { return HPrev[h]; }
+  int face(int h) const { return HFace[h]; }
+  int halfedge(int v) const { return VOut[v]; }
+  int faceHalfedge(int f) const { return FHalfedge[f]; }
+  bool isBoundaryHalfedge(int h) const { return HFace[h] == Invalid; }
+  bool isBoundaryEdge(int e) const { return HFace[2 * e] == Invalid || HFace[2 * e + 1] == Invalid; }
+  bool isBoundaryVertex(int v) const { return VOut[v] != Invalid && HFace[VOut[v]] == Invalid; }
+  bool isIsolated(int v) const { return VOut[v] == Invalid; }
+  /// Next outgoing halfedge around from(h); cycles through all of them, the boundary one included.
+  int rotate(int h) const { return HPrev[h] ^ 1; }
+  std::array<int, 3> faceVertices(int f) const;
+  std::array<int, 3> faceHalfedges(int f) const;
+  int valence(int v) const;
+  /// Outgoing halfedges of v, starting at halfedge(v).
+  void outgoing(int v, std::vector<int>& out) const;
+  /// Faces around v (no boundary entries).
+  void vertexFaces(int v, std::vector<int>& out) const;
+  /// Halfedge from a to b, or Invalid.
+  int findHalfedge(int a, int b) const;
+  /// Length (number of edges) of the boundary loop containing boundary halfedge h.
+  int boundaryLoopLength(int h, int limit) const;
+
+  // ---- geometry and flags ----------------------------------------------------------------------
+  const Vec3& position(int v) const { return VPos[v]; }
+  void setPosition(int v, const Vec3& p) { VPos[v] = p; }
+  bool isLocked(int v) const { return VLocked[v] != 0; }
+  void setLocked(int v, bool l) { VLocked[v] = l ? 1 : 0; }
+  int originalVertex(int v) const { return VOrig[v]; }
+  int faceVersion(int f) const { return FVersion[f]; }
+  void touchFace(int f) { ++FVersion[f]; }
+
+  // ---- local operators: query / act pairs ------------------------------------------------------
+  /**
+   * Topological test for collapsing h = (v0 -> v1), removing v0 and keeping v1 (link condition, no
+   * boundary pinching, no valence-2 vertex, boundary loops keep at least three edges). Geometry is the
+   * caller's business. Locked vertices may be kept but never removed.
+   */
+  bool isCollapseOk(int h) const;
+  /**
+   * Collapses h = (v0 -> v1): v0 and the edge are deleted, the one or two faces of the edge vanish.
+   *
+   *          vl                      vl
+   *         /  \                     |
+   *        / fl \                    |
+   *      v0 ---h-> v1      ==>       v1
+   *        \ fr /                    |
+   *         \  /                     |
+   *          vr                      vr
+   */
+  void collapse(int h);
+
+  /// True if interior edge e can be flipped: two faces, distinct apexes, no existing apex edge.
+  bool isFlipOk(int e) const;
+  /**
+   * Flips edge e, turning (va, vb | vc left, vd right) into (vc, vd). The two faces keep their ids.
+   *
+   *        vc                  vc
+   *       /  \                / | \
+   *     va -- vb     ==>    va  |  vb
+   *       \  /                \ | /
+   *        vd                  vd
+   */
+  void flip(int e);
+
+  /**
+   * Splits edge e at p, adding one vertex and one edge to each incident face (two or four faces
+   * result). Returns the new vertex. Faces of the edge keep their ids; new faces are appended.
+   *
+   *        vc                  vc
+   *       /  \                / | \
+   *     va -- vb     ==>    va--v--vb
+   *       \  /                \ | /
+   *        vd                  vd
+   */
+  int split(int e, const Vec3& p);
+
+  /// Checks every invariant listed above; returns an empty string or a precise message.
+  std::string validate() const;
+
+  /// Faces created by the last split (new ids), for the caller's bookkeeping.
+  const std::vector<int>& lastNewFaces() const { return LastNewFaces; }
+
+private:
+  int newVertex(const Vec3& p, int orig);
+  int newEdge(int a, int b);
+  int newFace();
+  void link(int h, int n)
+  {
+    HNext[h] = n;
+    HPrev[n] = h;
+  }
+  void adjustOutgoing(int v);
+  void removeLoop(int h);
+
+  std::vector<Vec3> VPos;
+  std::vector<int> VOut, VOrig;
+  std::vector<uint8_t> VDeleted, VLocked;
+  std::vector<int> HTo, HNext, HPrev, HFace;
+  std::vector<uint8_t> EDeleted;
+  std::vector<int> FHalfedge, FVersion;
+  std::vector<uint8_t> FDeleted;
+  std::vector<int> LastNewFaces;
+  int NumV = 0, NumF = 0, NumE = 0;
+};
+} // namespace ebr
+
+#endif

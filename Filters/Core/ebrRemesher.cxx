@@ -1,0 +1,1584 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Error-bounded minimal-angle remeshing, VTK-free core. Overview of the phases (see ebrRemesher.h):
+//  1. setUp():            half-edge copy of the input; every input face is its own witness.
+//  2. simplify():         fidelity-only edge collapses, shortest edge first (authors' initial pass).
+//  3. anglePass():        the dynamic priority queue of small angles (paper, section 2), resolved by
+//                         collapse, flip, relocation, or a longest-side-propagation split.
+//  4. finalRelocation():  every vertex, smallest incident angle first (authors' final pass).
+//  5. extract():          compact output, seam copies glued back, per-face angle and error.
+//
+// Every operator is a query/act pair: a Proposal lists the faces it removes or changes and the
+// triangles that replace them; evaluate*() checks geometry (no flipped or degenerate face), quality
+// and fidelity (certified, both directions) without touching the mesh; commit() applies the
+// bookkeeping after the topological operator ran.
+#include "ebrRemesher.h"
+
+#include "ebrGeometry.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+
+namespace ebr
+{
+void BruteForceQuery::closest(const Vec3& p, int& triangle, double& dist2) const
+{
+  triangle = Invalid;
+  dist2 = std::numeric_limits<double>::infinity();
+  Vec3 q;
+  for (size_t i = 0; i < Tris.size(); ++i)
+  {
+    const auto& t = Tris[i];
+    double d = closestOnTriangle(p, Points[t[0]], Points[t[1]], Points[t[2]], q);
+    if (d < dist2)
+    {
+      dist2 = d;
+      triangle = static_cast<int>(i);
+    }
+  }
+}
+
+int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris)
+{
+  size_t w = 0;
+  for (size_t i = 0; i < tris.size(); ++i)
+  {
+    const auto& t = tris[i];
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+      tris[w++] = t;
+  }
+  int removed = static_cast<int>(tris.size() - w);
+  tris.resize(w);
+  return removed;
+}
+
+namespace
+{
+constexpr int NewVertex = -2; // vertex id of the vertex a split proposes
+constexpr double Inf = std::numeric_limits<double>::infinity();
+// Most pieces one triangle's certificate may refine into. Refinement concentrates where the bound is
+// tight (along a fold or a split line, O(2^depth) pieces), so a deep limit stays cheap; a triangle that
+// needs more is not certified, which only costs a rejected operator.
+constexpr int PieceBudget = 4096;
+
+struct NewTri
+{
+  int Id;     // existing face id it keeps, or -(k+1) for the k-th face the operator appends
+  int V[3];   // vertex ids (NewVertex for the split vertex)
+  Vec3 Ref[2]; // unit normals the new face must not flip against (zero = none)
+};
+
+struct Proposal
+{
+  int Moved = Invalid; // existing vertex that moves (collapse survivor, relocation)
+  Vec3 MovedPos;
+  bool HasNew = false; // split vertex
+  Vec3 NewPos;
+  std::vector<int> OldFaces;
+  std::vector<NewTri> Tris;
+  void clear()
+  {
+    Moved = Invalid;
+    HasNew = false;
+    OldFaces.clear();
+    Tris.clear();
+  }
+};
+
+struct VInfo
+{
+  double D = 0; // distance to the input (exact, from the query)
+  int F = Invalid; // closest input triangle
+};
+
+// Candidate remesh triangle for certifying an input face.
+struct Cand
+{
+  Vec3 A, B, C;
+  int Ref; // >= 0 existing face id, < 0 -(k+1) index into Proposal::Tris
+};
+
+struct Certificate
+{
+  std::vector<double> TriBound;            // per Proposal::Tris, remesh-to-input bound
+  std::vector<int> Affected;               // input faces re-certified
+  std::vector<double> AffectedBound;       // their bounds
+  std::vector<std::vector<int>> Witnesses; // their witness refs (Cand::Ref convention)
+  VInfo MovedInfo, NewInfo;
+};
+
+struct HeapEntry
+{
+  double Key;
+  int Id;
+  int Stamp;
+  bool operator>(const HeapEntry& o) const
+  {
+    if (Key != o.Key)
+      return Key > o.Key;
+    return Id > o.Id;
+  }
+};
+using MinHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
+
+class Remesher
+{
+public:
+  Remesher(const std::vector<Vec3>& pts, const std::vector<std::array<int, 3>>& tris,
+    const ClosestPointQuery& q, const Options& opt, Result& res)
+    : InP(pts)
+    , InT(tris)
+    , Q(q)
+    , Opt(opt)
+    , Res(res)
+    , S(res.stats)
+  {
+  }
+
+  bool run();
+
+private:
+  // ---- phases
+  bool setUp();
+  void simplify();
+  void anglePass();
+  void finalRelocation();
+  void extract();
+
+  // ---- operators (query + act)
+  bool tryCollapse(int h, double alpha, bool simplifying);
+  bool tryFlip(int e, double oldMinMargin);
+  bool tryRelocate(int v, const Vec3& target, double requiredMin);
+  bool relocateForQuality(int v, double margin);
+  bool optimizeVertex(int v, double floorAngle);
+  bool splitLongestSide(int f, double alpha);
+  void flipAround(int v);
+
+  // ---- proposal helpers
+  Vec3 pos(const Proposal& p, int v) const
+  {
+    if (v == NewVertex)
+      return p.NewPos;
+    if (v == p.Moved)
+      return p.MovedPos;
+    return M.position(v);
+  }
+  Vec3 faceNormal(int f) const;
+  double faceMinAngle(int f) const;
+  bool checkGeometry(const Proposal& p, double& newMin) const;
+  double oldMinAngle(const Proposal& p) const;
+  bool certify(const Proposal& p, Certificate& c);
+  void commit(const Proposal& p, Certificate& c, const std::vector<int>& appended);
+  void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
+  void proposeRelocation(int v, const Vec3& at, Proposal& p) const;
+  void proposeFlip(int e, Proposal& p) const;
+  void proposeSplit(int e, const Vec3& at, Proposal& p) const;
+
+  // ---- error measure
+  // Exact distance to the input through the query (the locator).
+  VInfo queryPoint(const Vec3& x) const
+  {
+    VInfo r;
+    double d2;
+    Q.closest(x, r.F, d2);
+    r.D = std::sqrt(d2);
+    return r;
+  }
+  // Distance to the input found by descent over input faces from a hint face: a real distance to a
+  // real input triangle, hence an upper bound of d(x, M_I), which is all a certificate needs. When it
+  // comes out near the bound (where a missed closer face would cost a rejection) or there is no hint,
+  // the exact query decides.
+  VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid) const;
+  double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
+    const VInfo& ib, const VInfo& ic, double limit, double tol) const;
+  double boundRemeshPiece(
+    const Vec3 q[3], const VInfo inf[3], int depth, double limit, double tol, int& budget) const;
+  double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
+    std::vector<int>& witnesses);
+  double inputDistanceTo(const Vec3& x, int tri) const
+  {
+    const auto& t = InT[tri];
+    return distanceToTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]]);
+  }
+  Vec3 projectToInput(const Vec3& x, int hint) const;
+
+  // ---- queues
+  void pushFace(int f);
+  void pushEdgesAround(int v);
+  bool reportProgress(double f);
+
+  const std::vector<Vec3>& InP;
+  const std::vector<std::array<int, 3>>& InT;
+  const ClosestPointQuery& Q;
+  Options Opt;
+  Result& Res;
+  Stats& S;
+
+  Mesh M;
+  double Delta = 0;
+  double Theta = 0;
+  std::vector<std::array<int, 3>> InAdj;
+  std::vector<int> InVFStart, InVF; // input vertex -> faces (compressed rows)
+  std::vector<VInfo> VI;
+  std::vector<double> FErr;
+  std::vector<std::vector<int>> InWit;
+  std::vector<double> InErr;
+  std::vector<std::vector<int>> Refs;
+  std::vector<int> InStamp;
+  int InStampNow = 0;
+  std::vector<int> FaceStamp;
+  int FaceStampNow = 0;
+
+  MinHeap FaceHeap, EdgeHeap;
+  std::vector<int> Queued; // per face: the version it waits in FaceHeap with, or -1
+  std::vector<int> EdgeStamp;
+  // A vertex made by a split remembers the angle whose queue entry caused it. A collapse that
+  // removes it (or merges onto it) must beat that angle, so a collapse cannot simply undo a split
+  // and re-create the state the split came from (a collapse/split cycle).
+  // It is also protected from collapses as long as the face whose queue entry caused the split
+  // is unchanged (the split was made for that face; undoing it would only re-create the same path).
+  std::vector<double> SplitFloor;
+  std::vector<int> SplitCause, SplitCauseVersion;
+  bool protectedBySplit(int v) const
+  {
+    if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
+      return false;
+    const int f = SplitCause[v];
+    return !M.isDeletedFace(f) && M.faceVersion(f) == SplitCauseVersion[v];
+  }
+  long long Ops = 0, MaxOps = 0;
+  int MaxV = 0;
+  bool Aborted = false;
+  bool Trace = std::getenv("EBR_TRACE") != nullptr;
+  double ProgressLo = 0, ProgressHi = 1;
+  long long ProgressTick = 0;
+
+  // scratch
+  mutable std::vector<int> TmpFaces, TmpOut;
+  std::vector<double> Rows; // certification scratch
+};
+
+// ================================================================================================
+// Phase 1: the half-edge copy of the input
+bool Remesher::setUp()
+{
+  Theta = Opt.minAngle;
+  Delta = Opt.maxError;
+  S.inputFaces = static_cast<int>(InT.size());
+  auto rep = M.fromTriangles(InP, InT);
+  if (!rep.ok)
+  {
+    Res.message = rep.message;
+    return false;
+  }
+  if (rep.degenerateFaces > 0)
+  {
+    Res.message = "input triangles repeat a vertex; call dropRepeatedVertexFaces() first";
+    return false;
+  }
+  S.inputVertices = M.numVertices();
+  S.seamEdges = rep.seamEdges;
+  S.reorientedFaces = rep.reorientedFaces;
+  if (rep.seamEdges > 0)
+  {
+    std::ostringstream w;
+    w << "the surface is not orientable: " << rep.seamEdges
+      << " edge(s) form a seam that is kept fixed; faces touching it are improved less";
+    Res.warnings.push_back(w.str());
+  }
+  if (rep.reorientedFaces > 0)
+  {
+    std::ostringstream w;
+    w << rep.reorientedFaces << " input face(s) were re-oriented to agree with their neighbours";
+    Res.warnings.push_back(w.str());
+  }
+  // input face adjacency across edges (manifold: at most one neighbour per edge)
+  const int nt = static_cast<int>(InT.size());
+  InAdj.assign(nt, { Invalid, Invalid, Invalid });
+  {
+    std::vector<std::array<int, 4>> uses;
+    uses.reserve(3 * nt);
+    for (int f = 0; f < nt; ++f)
+      for (int k = 0; k < 3; ++k)
+      {
+        int a = InT[f][k], b = InT[f][(k + 1) % 3];
+        uses.push_back({ std::min(a, b), std::max(a, b), f, k });
+      }
+    std::sort(uses.begin(), uses.end());
+    for (size_t i = 0; i + 1 < uses.size(); ++i)
+      if (uses[i][0] == uses[i + 1][0] && uses[i][1] == uses[i + 1][1])
+      {
+        InAdj[uses[i][2]][uses[i][3]] = uses[i + 1][2];
+        InAdj[uses[i + 1][2]][uses[i + 1][3]] = uses[i][2];
+      }
+  }
+  InVFStart.assign(InP.size() + 1, 0);
+  for (const auto& t : InT)
+    for (int v : t)
+      ++InVFStart[v + 1];
+  for (size_t i = 0; i < InP.size(); ++i)
+    InVFStart[i + 1] += InVFStart[i];
+  InVF.assign(InVFStart.back(), 0);
+  {
+    std::vector<int> fill(InVFStart.begin(), InVFStart.end() - 1);
+    for (int f = 0; f < nt; ++f)
+      for (int v : InT[f])
+        InVF[fill[v]++] = f;
+  }
+  // every mesh face is a copy of input face with the same id
+  FErr.assign(M.faceCapacity(), 0.0);
+  Refs.assign(M.faceCapacity(), {});
+  InWit.assign(nt, {});
+  InErr.assign(nt, 0.0);
+  for (int f = 0; f < nt; ++f)
+  {
+    InWit[f].push_back(f);
+    Refs[f].push_back(f);
+  }
+  VI.assign(M.vertexCapacity(), VInfo());
+  for (int v = 0; v < M.vertexCapacity(); ++v)
+  {
+    M.vertexFaces(v, TmpFaces);
+    VI[v].D = 0;
+    VI[v].F = TmpFaces.empty() ? Invalid : TmpFaces[0];
+  }
+  InStamp.assign(nt, 0);
+  FaceStamp.assign(M.faceCapacity(), 0);
+  double mn = 180;
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    mn = std::min(mn, faceMinAngle(f));
+  S.inputMinAngle = nt > 0 ? mn : 0;
+  MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * S.inputVertices + 1000;
+  MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 200LL * nt + 10000;
+  return true;
+}
+
+// ================================================================================================
+// Geometry helpers
+Vec3 Remesher::faceNormal(int f) const
+{
+  auto v = M.faceVertices(f);
+  const Vec3 &a = M.position(v[0]), &b = M.position(v[1]), &c = M.position(v[2]);
+  Vec3 n = (b - a).cross(c - a);
+  double l = n.norm();
+  return l > 0 ? Vec3(n / l) : Vec3(Vec3::Zero());
+}
+
+double Remesher::faceMinAngle(int f) const
+{
+  auto v = M.faceVertices(f);
+  return minAngle(M.position(v[0]), M.position(v[1]), M.position(v[2]));
+}
+
+double Remesher::oldMinAngle(const Proposal& p) const
+{
+  double m = 180;
+  for (int f : p.OldFaces)
+    m = std::min(m, faceMinAngle(f));
+  return m;
+}
+
+// Geometry constraint: no new face is degenerate or flipped against the faces it replaces.
+bool Remesher::checkGeometry(const Proposal& p, double& newMin) const
+{
+  constexpr double FoldCos = 0.2; // new normals stay within ~78 degrees of the old ones
+  newMin = 180;
+  for (const auto& t : p.Tris)
+  {
+    Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c = pos(p, t.V[2]);
+    Vec3 n = (b - a).cross(c - a);
+    double l2 = std::max({ (a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm() });
+    double nl = n.norm();
+    if (!(nl > 1e-12 * l2))
+      return false;
+    n /= nl;
+    for (const auto& r : t.Ref)
+      if (r.squaredNorm() > 0 && n.dot(r) < FoldCos)
+        return false;
+    newMin = std::min(newMin, minAngle(a, b, c));
+  }
+  return true;
+}
+
+VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3) const
+{
+  VInfo r;
+  r.F = Invalid;
+  r.D = Inf;
+  for (int h : { hint, hint2, hint3 })
+    if (h != Invalid)
+    {
+      double d = inputDistanceTo(x, h);
+      if (d < r.D)
+      {
+        r.D = d;
+        r.F = h;
+      }
+    }
+  if (r.F == Invalid)
+    return queryPoint(x);
+  // steepest descent over the faces that share a vertex with the current one
+  for (int step = 0; step < 64; ++step)
+  {
+    int best = r.F;
+    double bd = r.D;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = InT[r.F][k];
+      for (int i = InVFStart[v]; i < InVFStart[v + 1]; ++i)
+      {
+        const int g = InVF[i];
+        if (g == r.F)
+          continue;
+        double d = inputDistanceTo(x, g);
+        if (d < bd || (d == bd && g < best))
+        {
+          bd = d;
+          best = g;
+        }
+      }
+    }
+    if (best == r.F || !(bd < r.D))
+      break;
+    r.F = best;
+    r.D = bd;
+  }
+  if (r.D > 0.8 * Delta)
+  {
+    VInfo e = queryPoint(x);
+    if (e.F != Invalid && e.D < r.D)
+      return e;
+  }
+  return r;
+}
+
+Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
+{
+  VInfo i = queryNear(x, hint);
+  if (i.F == Invalid)
+    return x;
+  const auto& t = InT[i.F];
+  Vec3 q;
+  closestOnTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]], q);
+  return q;
+}
+
+// ================================================================================================
+// Certified error measure (section 2.1 of the paper, with bounds instead of samples)
+
+// Remesh-to-input: max over the piece of d(x, M_I) <= min_T max_i d(q_i, T) (convexity), and
+// <= max_i d(q_i, M_I) + r (1-Lipschitz). Refine 1-to-4 while the bound exceeds `limit`, or while it
+// is more than `tol` above the corner distances (reporting).
+double Remesher::boundRemeshPiece(
+  const Vec3 q[3], const VInfo inf[3], int depth, double limit, double tol, int& budget) const
+{
+  const double lower = std::max({ inf[0].D, inf[1].D, inf[2].D });
+  if (lower > limit)
+    return lower;
+  double upper = lower + coverRadius(q[0], q[1], q[2]);
+  if (upper > limit || upper - lower > tol)
+  {
+    int cand[12];
+    int nc = 0;
+    auto add = [&](int f) {
+      if (f == Invalid)
+        return;
+      for (int i = 0; i < nc; ++i)
+        if (cand[i] == f)
+          return;
+      cand[nc++] = f;
+    };
+    for (int j = 0; j < 3; ++j)
+      add(inf[j].F);
+    for (int j = 0; j < 3 && nc < 12; ++j)
+      if (inf[j].F != Invalid)
+        for (int k = 0; k < 3 && nc < 12; ++k)
+          add(InAdj[inf[j].F][k]);
+    for (int i = 0; i < nc; ++i)
+    {
+      double m = 0;
+      for (int j = 0; j < 3 && m < upper; ++j)
+        m = std::max(m, inputDistanceTo(q[j], cand[i]));
+      upper = std::min(upper, m);
+    }
+  }
+  if ((upper <= limit && upper - lower <= tol) || depth >= Opt.certifyDepth || budget <= 0)
+    return upper;
+  budget -= 4;
+  // subdivide
+  Vec3 m01 = 0.5 * (q[0] + q[1]), m12 = 0.5 * (q[1] + q[2]), m20 = 0.5 * (q[2] + q[0]);
+  VInfo i01 = queryNear(m01, inf[0].F, inf[1].F), i12 = queryNear(m12, inf[1].F, inf[2].F),
+        i20 = queryNear(m20, inf[2].F, inf[0].F);
+  const Vec3 c0[3] = { q[0], m01, m20 }, c1[3] = { m01, q[1], m12 }, c2[3] = { m20, m12, q[2] },
+             c3[3] = { m01, m12, m20 };
+  const VInfo n0[3] = { inf[0], i01, i20 }, n1[3] = { i01, inf[1], i12 }, n2[3] = { i20, i12, inf[2] },
+              n3[3] = { i01, i12, i20 };
+  double b = boundRemeshPiece(c0, n0, depth + 1, limit, tol, budget);
+  if (b > limit)
+    return b;
+  b = std::max(b, boundRemeshPiece(c1, n1, depth + 1, limit, tol, budget));
+  if (b > limit)
+    return b;
+  b = std::max(b, boundRemeshPiece(c2, n2, depth + 1, limit, tol, budget));
+  if (b > limit)
+    return b;
+  return std::max(b, boundRemeshPiece(c3, n3, depth + 1, limit, tol, budget));
+}
+
+double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
+  const VInfo& ib, const VInfo& ic, double limit, double tol) const
+{
+  const Vec3 q[3] = { a, b, c };
+  const VInfo inf[3] = { ia, ib, ic };
+  int budget = PieceBudget;
+  return boundRemeshPiece(q, inf, 0, limit, tol, budget);
+}
+
+// Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
+// triangles (a subset of the remesh: distances to it can only be larger, the safe side).
+double Remesher::boundInputTriangle(
+  int t, const std::vector<Cand>& cands, double limit, double tol, std::vector<int>& witnesses)
+{
+  const int nc = static_cast<int>(cands.size());
+  witnesses.clear();
+  if (nc == 0)
+    return Inf;
+  struct Piece
+  {
+    int P[3]; // row ids
+    int Depth;
+  };
+  // Rows: for each point, its position (3 doubles) then its distance to every candidate
+  const int stride = 3 + nc;
+  Rows.clear();
+  auto addRow = [&](const Vec3& x) {
+    int id = static_cast<int>(Rows.size() / stride);
+    Rows.push_back(x[0]);
+    Rows.push_back(x[1]);
+    Rows.push_back(x[2]);
+    for (const auto& c : cands)
+      Rows.push_back(distanceToTriangle(x, c.A, c.B, c.C));
+    return id;
+  };
+  auto rowPos = [&](int r) { return Vec3(Rows[r * stride], Rows[r * stride + 1], Rows[r * stride + 2]); };
+  const auto& T = InT[t];
+  std::vector<Piece> stack;
+  stack.push_back({ { addRow(InP[T[0]]), addRow(InP[T[1]]), addRow(InP[T[2]]) }, 0 });
+  int budget = PieceBudget;
+  double bound = 0;
+  while (!stack.empty())
+  {
+    Piece pc = stack.back();
+    stack.pop_back();
+    const double* r[3] = { &Rows[pc.P[0] * stride + 3], &Rows[pc.P[1] * stride + 3],
+      &Rows[pc.P[2] * stride + 3] };
+    double conv = Inf;
+    int convArg = 0;
+    double lower = 0;
+    int arg[3] = { 0, 0, 0 };
+    for (int j = 0; j < 3; ++j)
+    {
+      double m = Inf;
+      for (int i = 0; i < nc; ++i)
+        if (r[j][i] < m)
+        {
+          m = r[j][i];
+          arg[j] = i;
+        }
+      lower = std::max(lower, m);
+    }
+    if (lower > limit)
+      return lower;
+    for (int i = 0; i < nc; ++i)
+    {
+      double m = std::max({ r[0][i], r[1][i], r[2][i] });
+      if (m < conv)
+      {
+        conv = m;
+        convArg = i;
+      }
+    }
+    Vec3 q0 = rowPos(pc.P[0]), q1 = rowPos(pc.P[1]), q2 = rowPos(pc.P[2]);
+    double lip = lower + coverRadius(q0, q1, q2);
+    double upper = std::min(conv, lip);
+    if ((upper <= limit && upper - lower <= tol) || pc.Depth >= Opt.certifyDepth || budget <= 0)
+    {
+      if (upper > limit)
+        return upper;
+      bound = std::max(bound, upper);
+      if (conv <= lip)
+        witnesses.push_back(cands[convArg].Ref);
+      else
+        for (int j = 0; j < 3; ++j)
+          witnesses.push_back(cands[arg[j]].Ref);
+      continue;
+    }
+    budget -= 4;
+    int m01 = addRow(0.5 * (q0 + q1)), m12 = addRow(0.5 * (q1 + q2)), m20 = addRow(0.5 * (q2 + q0));
+    stack.push_back({ { pc.P[0], m01, m20 }, pc.Depth + 1 });
+    stack.push_back({ { m01, pc.P[1], m12 }, pc.Depth + 1 });
+    stack.push_back({ { m20, m12, pc.P[2] }, pc.Depth + 1 });
+    stack.push_back({ { m01, m12, m20 }, pc.Depth + 1 });
+  }
+  std::sort(witnesses.begin(), witnesses.end());
+  witnesses.erase(std::unique(witnesses.begin(), witnesses.end()), witnesses.end());
+  return bound;
+}
+
+// Fidelity constraint of a proposal: every new triangle and every input face whose certificate
+// names a removed or changed face must be certified within delta.
+bool Remesher::certify(const Proposal& p, Certificate& c)
+{
+  c.TriBound.assign(p.Tris.size(), 0.0);
+  c.Affected.clear();
+  c.AffectedBound.clear();
+  c.Witnesses.clear();
+  if (p.Moved != Invalid)
+  {
+    c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F);
+    if (c.MovedInfo.D > Delta)
+      return false;
+  }
+  if (p.HasNew)
+  {
+    {
+      // hints: the closest faces of the triangles' other corners
+      int h1 = Invalid, h2 = Invalid;
+      for (const auto& t : p.Tris)
+        for (int v : t.V)
+          if (v >= 0)
+            (h1 == Invalid ? h1 : h2) = VI[v].F;
+      c.NewInfo = queryNear(p.NewPos, h1, h2);
+    }
+    if (c.NewInfo.D > Delta)
+      return false;
+  }
+  auto info = [&](int v) -> const VInfo& {
+    if (v == NewVertex)
+      return c.NewInfo;
+    if (v == p.Moved)
+      return c.MovedInfo;
+    return VI[v];
+  };
+  // remesh -> input
+  for (size_t k = 0; k < p.Tris.size(); ++k)
+  {
+    const auto& t = p.Tris[k];
+    double b = boundRemeshTriangle(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), info(t.V[0]),
+      info(t.V[1]), info(t.V[2]), Delta, Inf);
+    if (b > Delta)
+      return false;
+    c.TriBound[k] = b;
+  }
+  // input -> remesh: the input faces whose witnesses are removed or changed
+  ++FaceStampNow;
+  for (int f : p.OldFaces)
+    FaceStamp[f] = FaceStampNow;
+  ++InStampNow;
+  for (int f : p.OldFaces)
+  {
+    for (int t : Refs[f])
+    {
+      if (InStamp[t] == InStampNow)
+        continue;
+      const auto& w = InWit[t];
+      if (std::find(w.begin(), w.end(), f) == w.end())
+        continue; // stale back-reference
+      InStamp[t] = InStampNow;
+      c.Affected.push_back(t);
+    }
+  }
+  if (c.Affected.empty())
+    return true;
+  std::sort(c.Affected.begin(), c.Affected.end());
+  // candidates: the new triangles and the unchanged faces around the patch
+  std::vector<Cand> base;
+  for (size_t k = 0; k < p.Tris.size(); ++k)
+  {
+    const auto& t = p.Tris[k];
+    base.push_back({ pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1 });
+  }
+  ++FaceStampNow;
+  const int ringStamp = FaceStampNow;
+  for (int f : p.OldFaces)
+    FaceStamp[f] = ringStamp;
+  for (const auto& t : p.Tris)
+    for (int v : t.V)
+    {
+      if (v < 0)
+        continue;
+      M.vertexFaces(v, TmpFaces);
+      for (int f : TmpFaces)
+        if (FaceStamp[f] != ringStamp)
+        {
+          FaceStamp[f] = ringStamp;
+          auto fv = M.faceVertices(f);
+          base.push_back({ M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f });
+        }
+    }
+  std::vector<Cand> cands;
+  std::vector<int> wit;
+  for (int t : c.Affected)
+  {
+    cands = base;
+    for (int w : InWit[t])
+      if (FaceStamp[w] != ringStamp)
+      {
+        auto fv = M.faceVertices(w);
+        cands.push_back({ M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w });
+      }
+    double b = boundInputTriangle(t, cands, Delta, Inf, wit);
+    if (b > Delta)
+      return false;
+    c.AffectedBound.push_back(b);
+    c.Witnesses.push_back(wit);
+  }
+  return true;
+}
+
+void Remesher::commit(const Proposal& p, Certificate& c, const std::vector<int>& appended)
+{
+  const int nf = M.faceCapacity();
+  if (static_cast<int>(FErr.size()) < nf)
+  {
+    FErr.resize(nf, 0.0);
+    Refs.resize(nf);
+    FaceStamp.resize(nf, 0);
+  }
+  if (static_cast<int>(VI.size()) < M.vertexCapacity())
+    VI.resize(M.vertexCapacity());
+  auto resolve = [&](int ref) { return ref >= 0 ? ref : (p.Tris[-ref - 1].Id >= 0 ? p.Tris[-ref - 1].Id : appended[-p.Tris[-ref - 1].Id - 1]); };
+  for (int f : p.OldFaces)
+    Refs[f].clear();
+  for (size_t k = 0; k < p.Tris.size(); ++k)
+    FErr[resolve(-static_cast<int>(k) - 1)] = c.TriBound[k];
+  if (p.Moved != Invalid)
+    VI[p.Moved] = c.MovedInfo;
+  for (size_t i = 0; i < c.Affected.size(); ++i)
+  {
+    int t = c.Affected[i];
+    auto& w = InWit[t];
+    w.clear();
+    for (int r : c.Witnesses[i])
+      w.push_back(resolve(r));
+    std::sort(w.begin(), w.end());
+    w.erase(std::unique(w.begin(), w.end()), w.end());
+    InErr[t] = c.AffectedBound[i];
+    for (int f : w)
+      if (Refs[f].empty() || Refs[f].back() != t)
+        Refs[f].push_back(t);
+  }
+  ++Ops;
+}
+
+// ================================================================================================
+// Proposals: which faces go, which triangles come
+void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p) const
+{
+  p.clear();
+  const int v0 = M.from(h), v1 = M.to(h);
+  const int fl = M.face(h), fr = M.face(Mesh::twin(h));
+  p.Moved = v1;
+  p.MovedPos = at;
+  M.vertexFaces(v0, TmpFaces);
+  p.OldFaces = TmpFaces;
+  M.vertexFaces(v1, TmpFaces);
+  for (int f : TmpFaces)
+    if (f != fl && f != fr)
+      p.OldFaces.push_back(f);
+  for (int f : p.OldFaces)
+  {
+    if (f == fl || f == fr)
+      continue;
+    auto fv = M.faceVertices(f);
+    NewTri t;
+    t.Id = f;
+    for (int k = 0; k < 3; ++k)
+      t.V[k] = fv[k] == v0 ? v1 : fv[k];
+    t.Ref[0] = faceNormal(f);
+    t.Ref[1] = Vec3::Zero();
+    p.Tris.push_back(t);
+  }
+  if (fl != Invalid)
+    p.OldFaces.push_back(fl);
+  if (fr != Invalid)
+    p.OldFaces.push_back(fr);
+  // the faces of v1 other than fl, fr were added once from v1's ring; v0's ring contains fl, fr too
+  std::sort(p.OldFaces.begin(), p.OldFaces.end());
+  p.OldFaces.erase(std::unique(p.OldFaces.begin(), p.OldFaces.end()), p.OldFaces.end());
+  // a face around both v0 and v1 other than fl, fr cannot exist in a valid mesh; dedupe Tris anyway
+  std::sort(p.Tris.begin(), p.Tris.end(), [](const NewTri& a, const NewTri& b) { return a.Id < b.Id; });
+  p.Tris.erase(std::unique(p.Tris.begin(), p.Tris.end(),
+                 [](const NewTri& a, const NewTri& b) { return a.Id == b.Id; }),
+    p.Tris.end());
+}
+
+void Remesher::proposeRelocation(int v, const Vec3& at, Proposal& p) const
+{
+  p.clear();
+  p.Moved = v;
+  p.MovedPos = at;
+  M.vertexFaces(v, TmpFaces);
+  p.OldFaces = TmpFaces;
+  for (int f : p.OldFaces)
+  {
+    auto fv = M.faceVertices(f);
+    NewTri t;
+    t.Id = f;
+    for (int k = 0; k < 3; ++k)
+      t.V[k] = fv[k];
+    t.Ref[0] = faceNormal(f);
+    t.Ref[1] = Vec3::Zero();
+    p.Tris.push_back(t);
+  }
+}
+
+void Remesher::proposeFlip(int e, Proposal& p) const
+{
+  p.clear();
+  const int a0 = 2 * e, b0 = a0 ^ 1;
+  const int va = M.from(a0), vb = M.to(a0);
+  const int vc = M.to(M.next(a0)), vd = M.to(M.next(b0));
+  const int fa = M.face(a0), fb = M.face(b0);
+  p.OldFaces = { fa, fb };
+  Vec3 na = faceNormal(fa), nb = faceNormal(fb);
+  p.Tris.push_back({ fa, { vd, vc, va }, { na, nb } });
+  p.Tris.push_back({ fb, { vc, vd, vb }, { na, nb } });
+}
+
+void Remesher::proposeSplit(int e, const Vec3& at, Proposal& p) const
+{
+  p.clear();
+  p.HasNew = true;
+  p.NewPos = at;
+  const int h0 = 2 * e, o0 = h0 ^ 1;
+  const int va = M.from(h0), vb = M.to(h0);
+  const int fh = M.face(h0), fo = M.face(o0);
+  int k = 0;
+  if (fh != Invalid)
+  {
+    const int vc = M.to(M.next(h0));
+    Vec3 n = faceNormal(fh);
+    p.OldFaces.push_back(fh);
+    p.Tris.push_back({ fh, { va, NewVertex, vc }, { n, Vec3::Zero() } });
+    p.Tris.push_back({ -(++k), { NewVertex, vb, vc }, { n, Vec3::Zero() } });
+  }
+  if (fo != Invalid)
+  {
+    const int vd = M.to(M.next(o0));
+    Vec3 n = faceNormal(fo);
+    p.OldFaces.push_back(fo);
+    p.Tris.push_back({ fo, { NewVertex, va, vd }, { n, Vec3::Zero() } });
+    p.Tris.push_back({ -(++k), { vb, NewVertex, vd }, { n, Vec3::Zero() } });
+  }
+}
+
+// ================================================================================================
+// Operators
+//
+// Edge collapse (trigger: topology, geometry, fidelity, quality). Tries the midpoint and both end
+// points, in both directions where topology allows. `alpha` is the popped angle in the angle pass
+// (quality: the new patch must beat it); in simplification the guard angle applies instead.
+bool Remesher::tryCollapse(int h, double alpha, bool simplifying)
+{
+  const int va = M.from(h), vb = M.to(h);
+  struct Try
+  {
+    int H;
+    Vec3 P;
+  };
+  Try tries[6];
+  int n = 0;
+  const bool ba = M.isBoundaryVertex(va), bb = M.isBoundaryVertex(vb);
+  const Vec3 pa = M.position(va), pb = M.position(vb), mid = 0.5 * (pa + pb);
+  for (int dir = 0; dir < 2; ++dir)
+  {
+    const int hh = dir == 0 ? h : Mesh::twin(h);
+    const int rm = M.from(hh), keep = M.to(hh);
+    if (!M.isCollapseOk(hh))
+      continue;
+    const Vec3 pk = M.position(keep), pr = M.position(rm);
+    const bool brm = rm == va ? ba : bb, bkeep = keep == va ? ba : bb;
+    if (M.isLocked(keep) || (bkeep && !brm))
+      tries[n++] = { hh, pk };
+    else if (brm && !bkeep)
+      tries[n++] = { hh, pr };
+    else
+    {
+      tries[n++] = { hh, mid };
+      tries[n++] = { hh, pk };
+      tries[n++] = { hh, pr };
+    }
+  }
+  Proposal p;
+  Certificate c;
+  for (int i = 0; i < n; ++i)
+  {
+    proposeCollapse(tries[i].H, tries[i].P, p);
+    double newMin;
+    if (!checkGeometry(p, newMin))
+      continue;
+    if (simplifying)
+    {
+      const double floor = std::min(Opt.simplificationAngleGuard, oldMinAngle(p));
+      if (newMin < floor)
+        continue;
+    }
+    else
+    {
+      double need = alpha;
+      const int a = M.from(tries[i].H), b = M.to(tries[i].H);
+      if (protectedBySplit(a) || protectedBySplit(b))
+        continue;
+      if (a < static_cast<int>(SplitFloor.size()))
+        need = std::max(need, SplitFloor[a]);
+      if (b < static_cast<int>(SplitFloor.size()))
+        need = std::max(need, SplitFloor[b]);
+      if (!(newMin > need + 1e-3))
+        continue;
+    }
+    if (!certify(p, c))
+      continue;
+    const int keep = M.to(tries[i].H);
+    M.collapse(tries[i].H);
+    M.setPosition(keep, tries[i].P);
+    commit(p, c, {});
+    return true;
+  }
+  return false;
+}
+
+bool Remesher::tryFlip(int e, double margin)
+{
+  if (!Opt.allowFlips || !M.isFlipOk(e))
+    return false;
+  const int h = 2 * e;
+  // never flip across a seam copy pair (both ends locked on a boundary are handled by isFlipOk)
+  Proposal p;
+  proposeFlip(e, p);
+  double newMin;
+  if (!checkGeometry(p, newMin))
+    return false;
+  if (!(newMin > oldMinAngle(p) + margin))
+    return false;
+  Certificate c;
+  if (!certify(p, c))
+    return false;
+  (void)h;
+  M.flip(e);
+  commit(p, c, {});
+  ++S.flips;
+  return true;
+}
+
+// Vertex relocation to `target` (trigger: geometry, fidelity, quality >= requiredMin).
+bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
+{
+  if (M.isLocked(v) || M.isIsolated(v))
+    return false;
+  Proposal p;
+  proposeRelocation(v, target, p);
+  double newMin;
+  if (!checkGeometry(p, newMin) || newMin < requiredMin)
+    return false;
+  Certificate c;
+  if (!certify(p, c))
+    return false;
+  M.setPosition(v, target);
+  for (int f : p.OldFaces)
+    M.touchFace(f);
+  commit(p, c, {});
+  return true;
+}
+
+// Relocation for quality: the centroid of the neighbours (boundary: of the two boundary neighbours)
+// projected onto the input, then halfway there; must raise the ring's min angle by `margin`.
+bool Remesher::relocateForQuality(int v, double margin)
+{
+  if (M.isLocked(v) || M.isIsolated(v))
+    return false;
+  M.outgoing(v, TmpOut);
+  Vec3 c = Vec3::Zero();
+  int n = 0;
+  if (M.isBoundaryVertex(v))
+  {
+    const int h = M.halfedge(v);
+    c = M.position(M.to(h)) + M.position(M.from(M.prev(h)));
+    n = 2;
+  }
+  else
+  {
+    for (int h : TmpOut)
+    {
+      c += M.position(M.to(h));
+      ++n;
+    }
+  }
+  if (n == 0)
+    return false;
+  c /= n;
+  M.vertexFaces(v, TmpFaces);
+  double oldMin = 180;
+  for (int f : TmpFaces)
+    oldMin = std::min(oldMin, faceMinAngle(f));
+  const Vec3 x = M.position(v);
+  const Vec3 target = projectToInput(c, VI[v].F);
+  for (double w : { 1.0, 0.5 })
+  {
+    Vec3 t = x + w * (target - x);
+    if (tryRelocate(v, t, oldMin + margin))
+      return true;
+  }
+  return false;
+}
+
+// Fidelity optimisation of one vertex (authors' least squares): sample pairs on its faces give
+// linear equations in the vertex through its barycentric weight; a Gauss-Newton step, blended 0.9,
+// twice. Applied only if all constraints hold; quality: no angle below min(floorAngle, current).
+bool Remesher::optimizeVertex(int v, double floorAngle)
+{
+  if (M.isLocked(v) || M.isIsolated(v))
+    return false;
+  M.vertexFaces(v, TmpFaces);
+  std::vector<int> faces = TmpFaces;
+  double oldMin = 180;
+  for (int f : faces)
+    oldMin = std::min(oldMin, faceMinAngle(f));
+  Vec3 x = M.position(v);
+  const Vec3 x0 = x;
+  for (int it = 0; it < 2; ++it)
+  {
+    Vec3 num = Vec3::Zero();
+    double den = 0;
+    auto sample = [&](const Vec3& s, double w) {
+      Vec3 y = projectToInput(s, VI[v].F);
+      num += w * (y - s);
+      den += w * w;
+    };
+    sample(x, 1.0);
+    for (int f : faces)
+    {
+      auto fv = M.faceVertices(f);
+      Vec3 o = Vec3::Zero();
+      for (int k = 0; k < 3; ++k)
+        if (fv[k] != v)
+          o += M.position(fv[k]);
+      sample((x + o) / 3.0, 1.0 / 3.0);
+      sample((4.0 * x + o) / 6.0, 2.0 / 3.0);
+    }
+    if (den <= 0)
+      return false;
+    x += 0.9 * num / den;
+  }
+  if ((x - x0).norm() < 1e-3 * Delta)
+    return false;
+  return tryRelocate(v, x, std::min(floorAngle, oldMin));
+}
+
+// Longest-side propagation path (Rivara): walk from the face's longest edge to the neighbour's longest
+// edge until both faces agree (a terminal edge) or the boundary is reached; then flip the terminal
+// edge if that improves it, else split it at its midpoint, optimise the new vertex and flip around it.
+bool Remesher::splitLongestSide(int f, double alpha)
+{
+  auto longest = [&](int face) {
+    auto hs = M.faceHalfedges(face);
+    int best = hs[0];
+    double bl = -1;
+    for (int h : hs)
+    {
+      double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
+      if (l > bl || (l == bl && h < best))
+      {
+        bl = l;
+        best = h;
+      }
+    }
+    return best;
+  };
+  int h = longest(f);
+  for (int step = 0; step < 64; ++step)
+  {
+    const int o = Mesh::twin(h);
+    if (M.isBoundaryHalfedge(o))
+      break;
+    const int g = M.face(o);
+    const int hg = longest(g);
+    if (Mesh::edge(hg) == Mesh::edge(h))
+      break;
+    h = hg;
+  }
+  const int e = Mesh::edge(h);
+  if (M.isBoundaryEdge(e) && M.isLocked(M.from(h)) && M.isLocked(M.to(h)))
+    return false; // a seam edge: its copy on the other side would not follow
+  if (M.numVertices() >= MaxV)
+  {
+    S.hitVertexCap = true;
+    return false;
+  }
+  if (tryFlip(e, 1e-3))
+    return true;
+  const Vec3 mid = 0.5 * (M.position(M.from(h)) + M.position(M.to(h)));
+  Proposal p;
+  proposeSplit(e, mid, p);
+  double newMin;
+  if (!checkGeometry(p, newMin))
+  {
+    if (Trace)
+      std::fprintf(stderr, "  split of edge %d: geometry fails\n", e);
+    return false;
+  }
+  Certificate c;
+  if (!certify(p, c))
+  {
+    if (Trace)
+      std::fprintf(stderr, "  split of edge %d: certificate fails (%zu tris, %zu affected)\n", e,
+        c.TriBound.size(), c.Affected.size());
+    return false;
+  }
+  const int v = M.split(e, mid);
+  VI.resize(M.vertexCapacity());
+  VI[v] = c.NewInfo;
+  SplitFloor.resize(M.vertexCapacity(), -1.0);
+  SplitFloor[v] = alpha;
+  SplitCause.resize(M.vertexCapacity(), Invalid);
+  SplitCauseVersion.resize(M.vertexCapacity(), 0);
+  commit(p, c, M.lastNewFaces());
+  ++S.splits;
+  optimizeVertex(v, Theta);
+  flipAround(v);
+  if (!M.isDeletedFace(f))
+  {
+    SplitCause[v] = f;
+    SplitCauseVersion[v] = M.faceVersion(f);
+  }
+  return true;
+}
+
+// Flips the edges opposite v where that raises the two faces' min angle (fidelity checked).
+void Remesher::flipAround(int v)
+{
+  if (!Opt.allowFlips)
+    return;
+  M.outgoing(v, TmpOut);
+  std::vector<int> opp;
+  for (int h : TmpOut)
+    if (!M.isBoundaryHalfedge(h))
+      opp.push_back(Mesh::edge(M.next(h)));
+  for (int e : opp)
+    if (!M.isDeletedEdge(e) && tryFlip(e, 1e-3))
+      ;
+}
+
+// ================================================================================================
+// Queues
+void Remesher::pushFace(int f)
+{
+  if (M.isDeletedFace(f))
+    return;
+  if (static_cast<int>(Queued.size()) <= f)
+    Queued.resize(M.faceCapacity(), -1);
+  if (Queued[f] == M.faceVersion(f))
+    return; // already waiting with this version
+  double a = faceMinAngle(f);
+  if (a < Theta)
+  {
+    FaceHeap.push({ a, f, M.faceVersion(f) });
+    Queued[f] = M.faceVersion(f);
+  }
+}
+
+void Remesher::pushEdgesAround(int v)
+{
+  M.vertexFaces(v, TmpFaces);
+  for (int f : TmpFaces)
+    for (int h : M.faceHalfedges(f))
+    {
+      int e = Mesh::edge(h);
+      if (static_cast<int>(EdgeStamp.size()) <= e)
+        EdgeStamp.resize(M.edgeCapacity(), 0);
+      double l = (M.position(M.to(h)) - M.position(M.from(h))).norm();
+      EdgeHeap.push({ l, e, ++EdgeStamp[e] });
+    }
+}
+
+bool Remesher::reportProgress(double f)
+{
+  if (Aborted)
+    return false;
+  if (Opt.progress && !Opt.progress(ProgressLo + (ProgressHi - ProgressLo) * std::clamp(f, 0.0, 1.0)))
+  {
+    Aborted = true;
+    S.aborted = true;
+    return false;
+  }
+  return true;
+}
+
+// ================================================================================================
+// Phase 2: fidelity-only simplification, shortest edge first. An edge is re-queued only when an
+// applied collapse changed its neighbourhood (stamps), so each pop either discards a stale entry or
+// attempts a collapse, and attempts are bounded by (edges + 3 * 12 * collapses): it terminates.
+void Remesher::simplify()
+{
+  EdgeStamp.assign(M.edgeCapacity(), 0);
+  for (int e = 0; e < M.edgeCapacity(); ++e)
+    if (!M.isDeletedEdge(e))
+    {
+      int h = 2 * e;
+      double l = (M.position(M.to(h)) - M.position(M.from(h))).norm();
+      EdgeHeap.push({ l, e, EdgeStamp[e] });
+    }
+  const double total = static_cast<double>(EdgeHeap.size());
+  long long pops = 0;
+  while (!EdgeHeap.empty())
+  {
+    HeapEntry en = EdgeHeap.top();
+    EdgeHeap.pop();
+    if ((++pops & 255) == 0 && !reportProgress(std::min(1.0, pops / (3.0 * total))))
+      return;
+    if (M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id])
+      continue;
+    const int h = 2 * en.Id;
+    if (!tryCollapse(h, 0, true))
+      continue;
+    ++S.simplifyCollapses;
+    // the survivor is the endpoint that is still alive
+    int keep = M.isDeletedVertex(M.to(h)) ? M.from(h) : M.to(h);
+    if (M.isDeletedVertex(keep))
+      continue;
+    optimizeVertex(keep, Opt.simplificationAngleGuard);
+    pushEdgesAround(keep);
+  }
+}
+
+// ================================================================================================
+// Phase 3: the dynamic priority queue of small angles (paper, section 2). Stale entries (deleted face
+// or changed version) are skipped at pop; every face an operator changes or creates is pushed anew,
+// and so is the popped face if it survived unchanged (a split elsewhere). A face on which every
+// operator fails is dropped until an operator changes it. Iterations are capped by MaxOps.
+void Remesher::anglePass()
+{
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    pushFace(f);
+  const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
+  std::vector<int> before;
+  while (!FaceHeap.empty())
+  {
+    HeapEntry en = FaceHeap.top();
+    FaceHeap.pop();
+    const int f = en.Id;
+    if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
+      continue;
+    Queued[f] = -1;
+    if (++S.iterations > MaxOps)
+    {
+      S.hitOperationCap = true;
+      break;
+    }
+    if ((S.iterations & 63) == 0 &&
+      !reportProgress(1.0 - std::min(1.0, static_cast<double>(FaceHeap.size()) / initial)))
+      return;
+    const double alpha = faceMinAngle(f);
+    if (alpha >= Theta)
+      continue;
+    // the halfedge opposite the smallest angle is the face's shortest edge
+    auto hs = M.faceHalfedges(f);
+    int hmin = hs[0];
+    double lmin = Inf;
+    for (int h : hs)
+    {
+      double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
+      if (l < lmin)
+      {
+        lmin = l;
+        hmin = h;
+      }
+    }
+    // remember the neighbourhood to re-queue what changes
+    const auto fv = M.faceVertices(f);
+    bool done = false;
+    int touched[3] = { Invalid, Invalid, Invalid };
+    if (tryCollapse(hmin, alpha, false))
+    {
+      ++S.collapses;
+      int keep = M.isDeletedVertex(M.to(hmin)) ? M.from(hmin) : M.to(hmin);
+      optimizeVertex(keep, Theta);
+      touched[0] = keep;
+      done = true;
+    }
+    if (!done && Opt.allowFlips)
+    {
+      // the face's two other edges, longest first
+      int others[2], n = 0;
+      for (int h : hs)
+        if (h != hmin)
+          others[n++] = h;
+      double l0 = (M.position(M.to(others[0])) - M.position(M.from(others[0]))).squaredNorm();
+      double l1 = (M.position(M.to(others[1])) - M.position(M.from(others[1]))).squaredNorm();
+      if (l1 > l0)
+        std::swap(others[0], others[1]);
+      for (int h : others)
+      {
+        const int a = M.from(h), b = M.to(h);
+        if (tryFlip(Mesh::edge(h), 1e-3))
+        {
+          touched[0] = a;
+          touched[1] = b;
+          done = true;
+          break;
+        }
+      }
+    }
+    if (!done)
+    {
+      // vertices of the short edge first, then the apex of the small angle
+      int order[3] = { M.from(hmin), M.to(hmin), M.to(M.next(hmin)) };
+      for (int v : order)
+        if (relocateForQuality(v, 0.1))
+        {
+          ++S.relocations;
+          touched[0] = v;
+          done = true;
+          break;
+        }
+    }
+    if (!done)
+    {
+      const int vcap = M.vertexCapacity();
+      if (splitLongestSide(f, alpha))
+      {
+        done = true;
+        // the new vertex (if any) is the last one; flips may have happened around it
+        if (M.vertexCapacity() > vcap)
+          touched[0] = M.vertexCapacity() - 1;
+        else
+        {
+          touched[0] = fv[0];
+          touched[1] = fv[1];
+          touched[2] = fv[2];
+        }
+      }
+    }
+    if (Trace)
+      std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f, alpha,
+        done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
+    if (!done)
+    {
+      ++S.failedFaces;
+      continue;
+    }
+    // re-queue: faces around every touched vertex and their neighbours, and f itself
+    for (int v : touched)
+    {
+      if (v == Invalid || M.isDeletedVertex(v))
+        continue;
+      M.outgoing(v, TmpOut);
+      std::vector<int> ring;
+      for (int h : TmpOut)
+        ring.push_back(M.to(h));
+      ring.push_back(v);
+      for (int u : ring)
+      {
+        M.vertexFaces(u, before);
+        for (int g : before)
+          pushFace(g);
+      }
+    }
+    pushFace(f);
+  }
+}
+
+// ================================================================================================
+// Phase 4: final relocation, smallest incident angle first, when it raises the ring's min angle by
+// at least 0.1 degree within the bound.
+void Remesher::finalRelocation()
+{
+  std::vector<std::pair<double, int>> order;
+  for (int v = 0; v < M.vertexCapacity(); ++v)
+  {
+    if (M.isDeletedVertex(v) || M.isIsolated(v) || M.isLocked(v))
+      continue;
+    M.vertexFaces(v, TmpFaces);
+    double m = 180;
+    for (int f : TmpFaces)
+      m = std::min(m, faceMinAngle(f));
+    order.emplace_back(m, v);
+  }
+  std::sort(order.begin(), order.end());
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    if ((i & 255) == 0 && !reportProgress(static_cast<double>(i) / order.size()))
+      return;
+    if (order[i].first >= 60.0 - 1e-9)
+      break;
+    if (relocateForQuality(order[i].second, 0.1))
+      ++S.finalRelocations;
+  }
+}
+
+// ================================================================================================
+// Phase 5: output. Seam copies (locked vertices with one input id) become one point again. The
+// reported errors are the certificates refined to 2% of delta.
+void Remesher::extract()
+{
+  std::vector<int> map(M.vertexCapacity(), Invalid);
+  std::vector<int> origMap(InP.size(), Invalid);
+  Res.points.clear();
+  for (int v = 0; v < M.vertexCapacity(); ++v)
+  {
+    if (M.isDeletedVertex(v) || M.isIsolated(v))
+      continue;
+    int o = M.originalVertex(v);
+    if (M.isLocked(v) && o >= 0)
+    {
+      if (origMap[o] == Invalid)
+      {
+        origMap[o] = static_cast<int>(Res.points.size());
+        Res.points.push_back(M.position(v));
+      }
+      map[v] = origMap[o];
+    }
+    else
+    {
+      map[v] = static_cast<int>(Res.points.size());
+      Res.points.push_back(M.position(v));
+    }
+  }
+  const double tol = 0.02 * Delta;
+  double r2i = 0, omin = 180;
+  Res.triangles.clear();
+  Res.faceMinAngle.clear();
+  Res.faceError.clear();
+  for (int f = 0; f < M.faceCapacity(); ++f)
+  {
+    if (M.isDeletedFace(f))
+      continue;
+    auto fv = M.faceVertices(f);
+    Res.triangles.push_back({ map[fv[0]], map[fv[1]], map[fv[2]] });
+    double a = faceMinAngle(f);
+    Res.faceMinAngle.push_back(a);
+    omin = std::min(omin, a);
+    double e = boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), VI[fv[0]],
+      VI[fv[1]], VI[fv[2]], Inf, tol);
+    e = std::min(e, FErr[f]);
+    Res.faceError.push_back(e);
+    r2i = std::max(r2i, e);
+    if (a < Theta - 1e-9)
+      ++S.facesBelowMinAngle;
+  }
+  // input -> remesh: tighten each certificate against its witnesses and their neighbours
+  double i2r = 0;
+  std::vector<Cand> cands;
+  std::vector<int> wit;
+  for (size_t t = 0; t < InT.size(); ++t)
+  {
+    cands.clear();
+    ++FaceStampNow;
+    for (int w : InWit[t])
+    {
+      auto fv = M.faceVertices(w);
+      for (int v : fv)
+      {
+        M.vertexFaces(v, TmpFaces);
+        for (int g : TmpFaces)
+          if (FaceStamp[g] != FaceStampNow)
+          {
+            FaceStamp[g] = FaceStampNow;
+            auto gv = M.faceVertices(g);
+            cands.push_back({ M.position(gv[0]), M.position(gv[1]), M.position(gv[2]), g });
+          }
+      }
+    }
+    double b = boundInputTriangle(static_cast<int>(t), cands, Inf, tol, wit);
+    i2r = std::max(i2r, std::min(b, InErr[t]));
+  }
+  S.outputVertices = static_cast<int>(Res.points.size());
+  S.outputFaces = static_cast<int>(Res.triangles.size());
+  S.outputMinAngle = Res.triangles.empty() ? 0 : omin;
+  S.maxErrorRemeshToInput = r2i;
+  S.maxErrorInputToRemesh = i2r;
+  S.maxError = std::max(r2i, i2r);
+  S.reachedMinAngle = S.facesBelowMinAngle == 0;
+}
+
+bool Remesher::run()
+{
+  auto t0 = std::chrono::steady_clock::now();
+  if (!(Opt.maxError > 0) || !std::isfinite(Opt.maxError))
+  {
+    Res.message = "the error bound must be a positive finite distance";
+    return false;
+  }
+  if (!(Opt.minAngle >= 0 && Opt.minAngle < 60))
+  {
+    Res.message = "the minimal angle must lie in [0, 60) degrees";
+    return false;
+  }
+  Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 16);
+  if (!setUp())
+    return false;
+  if (Opt.initialSimplification)
+  {
+    ProgressLo = 0.0;
+    ProgressHi = 0.4;
+    simplify();
+  }
+  if (!Aborted)
+  {
+    ProgressLo = 0.4;
+    ProgressHi = 0.9;
+    anglePass();
+  }
+  if (!Aborted && Opt.finalRelocation)
+  {
+    ProgressLo = 0.9;
+    ProgressHi = 1.0;
+    finalRelocation();
+  }
+  extract();
+  if (S.hitVertexCap)
+    Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
+  if (S.hitOperationCap)
+    Res.warnings.push_back("the operation cap ended the angle pass (Options::maxOperations)");
+  if (!S.reachedMinAngle && !Aborted)
+  {
+    std::ostringstream w;
+    w << S.facesBelowMinAngle << " face(s) keep an angle below " << Theta
+      << " degrees (achieved minimum " << S.outputMinAngle
+      << "): no operator could improve them within the error bound";
+    Res.warnings.push_back(w.str());
+  }
+  if (Aborted)
+    Res.warnings.push_back("aborted: the output is the valid mesh reached so far");
+  S.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+} // namespace
+
+Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
+  const ClosestPointQuery& query, const Options& options)
+{
+  Result res;
+  for (const auto& t : tris)
+    for (int v : t)
+      if (v < 0 || v >= static_cast<int>(points.size()))
+      {
+        res.message = "a triangle indexes a point that does not exist";
+        return res;
+      }
+  if (tris.empty())
+  {
+    res.ok = true;
+    res.stats.reachedMinAngle = true;
+    return res;
+  }
+  Remesher r(points, tris, query, options, res);
+  res.ok = r.run();
+  return res;
+}
+} // namespace ebr

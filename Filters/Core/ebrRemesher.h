@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ebrRemesher.h
+ * @brief Error-bounded minimal-angle remeshing (Hu et al., "Error-bounded surface remeshing with
+ *        minimal angle elimination", SIGGRAPH 2016 poster; TVCG 2017), VTK-free core.
+ *
+ * One entry point, remesh(), with an Options and a Stats struct. Given a 2-manifold triangle surface
+ * M_I, a minimal angle theta and an error bound delta, it returns M_R such that
+ *  - the two-sided Hausdorff distance between M_R and M_I is at most delta: *certified*, not sampled
+ *    (see below);
+ *  - every angle is at least theta where that was reachable within delta and the caps; the achieved
+ *    minimum is reported and may be lower (Stats::reachedMinAngle says which);
+ *  - components, boundary loops, genus and orientability are those of M_I; no operator flips a face.
+ *
+ * Phases (each function in the .cxx names its step):
+ *  1. Copy the input into the half-edge mesh (Mesh::fromTriangles), each face its own witness.
+ *  2. Optional fidelity-only simplification: shortest edges first, collapse when the bound holds.
+ *  3. The angle pass: a priority queue of faces whose smallest angle is below theta, smallest first,
+ *     with stale entries detected by face versions. Each popped face tries, in order, an edge collapse
+ *     of its shortest edge, an edge flip, a relocation of its vertices, and a split of the local longest
+ *     edge found by the longest-side propagation path (Rivara). Every face an operator changes or
+ *     creates goes back into the queue.
+ *  4. Optional final relocation of every vertex, smallest incident angle first.
+ *
+ * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
+ * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
+ * way (remesh face against input faces near it, input face against remesh faces near it), refined by
+ * 1-to-4 subdivision where the bound is too loose, and combined with the Lipschitz bound
+ * d(x) <= d(p_i) + longest_edge / sqrt(3). An operator is applied only if every triangle it creates
+ * and every input triangle whose certificate it invalidates is certified within delta. Certificates of
+ * input faces remember their "witness" remesh faces; an operator re-examines exactly the input faces
+ * whose witnesses it removes or changes (the local update of the paper). Rejection is always safe, so
+ * the bound never depends on sampling.
+ *
+ * Termination. Every loop pops one queue entry per iteration; entries are pushed only by an applied
+ * operator, a bounded number each. Collapses remove a vertex, splits add one and stop at
+ * Options::maxVertices, and all operators together stop at Options::maxOperations. Hence the run ends
+ * after finitely many steps whatever the input; hitting a cap is reported in Stats.
+ *
+ * Determinism: ties are broken by ids, no hashing decides an order, no random numbers.
+ */
+#ifndef ebrRemesher_h
+#define ebrRemesher_h
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ebrMesh.h"
+
+namespace ebr
+{
+/// Closest-point queries on the input surface; ids are indices into the triangle list given to remesh().
+class ClosestPointQuery
+{
+public:
+  virtual ~ClosestPointQuery() = default;
+  /// Closest point on the input to p: fills the input triangle id and the squared distance.
+  virtual void closest(const Vec3& p, int& triangle, double& dist2) const = 0;
+};
+
+/// Reference implementation by brute force, for tests and tiny inputs.
+class BruteForceQuery : public ClosestPointQuery
+{
+public:
+  BruteForceQuery(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris)
+    : Points(points)
+    , Tris(tris)
+  {
+  }
+  void closest(const Vec3& p, int& triangle, double& dist2) const override;
+
+private:
+  const std::vector<Vec3>& Points;
+  const std::vector<std::array<int, 3>>& Tris;
+};
+
+struct Options
+{
+  /// Minimal angle theta, degrees. Meaningful range [0, 60); 30 to 40 in practice. Default 30.
+  double minAngle = 30.0;
+  /// Error bound delta, absolute distance (> 0). No default: the caller computes it.
+  double maxError = 0.0;
+  /// Run the fidelity-only simplification (phase 2). Default true.
+  bool initialSimplification = true;
+  /// Smallest angle a simplification collapse may create, degrees, unless the patch already had a
+  /// smaller one. Default 10 (keeps phase 3 from inheriting needles). Range [0, 60].
+  double simplificationAngleGuard = 10.0;
+  /// Try edge flips in phase 3 and after splits. Default true.
+  bool allowFlips = true;
+  /// Run the final relocation pass (phase 4). Default true.
+  bool finalRelocation = true;
+  /// Vertex cap for splits; 0 means 4 * (input vertices) + 1000.
+  int maxVertices = 0;
+  /// Cap on applied operators plus failed attempts of phase 3; 0 means 200 * (input faces) + 10000.
+  long long maxOperations = 0;
+  /// Deepest 1-to-4 refinement when certifying one triangle (pieces are also capped at 4096 per
+  /// triangle). Default 10. Range [0, 16].
+  int certifyDepth = 10;
+  /// Called now and then with a fraction in [0, 1]; return false to abort (the mesh stays valid).
+  std::function<bool(double)> progress;
+};
+
+struct Stats
+{
+  int inputVertices = 0, inputFaces = 0;
+  int outputVertices = 0, outputFaces = 0;
+  double inputMinAngle = 0, outputMinAngle = 0;
+  /// Certified two-sided Hausdorff bound of the output (max of both directions), absolute.
+  double maxError = 0;
+  double maxErrorRemeshToInput = 0, maxErrorInputToRemesh = 0;
+  long long simplifyCollapses = 0, collapses = 0, relocations = 0, splits = 0, flips = 0;
+  long long finalRelocations = 0, failedFaces = 0, iterations = 0;
+  bool reachedMinAngle = false;
+  bool hitVertexCap = false, hitOperationCap = false, aborted = false;
+  int facesBelowMinAngle = 0;
+  int seamEdges = 0, reorientedFaces = 0;
+  double seconds = 0;
+};
+
+struct Result
+{
+  bool ok = false;
+  std::string message; ///< why it failed, when !ok
+  std::vector<std::string> warnings;
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<double> faceMinAngle; ///< degrees, per output triangle
+  std::vector<double> faceError;    ///< certified max distance of the triangle to the input
+  Stats stats;
+};
+
+/**
+ * Remeshes the triangle surface (points, tris) under options; `query` answers closest points on exactly
+ * that triangle list.
+ * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
+ * \return ok == false with a message for non-manifold input or invalid options; the input is untouched.
+ */
+Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
+  const ClosestPointQuery& query, const Options& options);
+
+/// Removes triangles that repeat a vertex index (they have no area); returns how many were removed.
+int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris);
+} // namespace ebr
+
+#endif

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkErrorBoundedRemesh
+ * @brief   remesh a triangle surface so that every angle is at least a minimum while the two-sided
+ *          Hausdorff distance to the input stays below a bound
+ *
+ * vtkErrorBoundedRemesh implements "Error-bounded surface remeshing with minimal angle elimination"
+ * (K. Hu, D.-M. Yan, B. Benes et al., SIGGRAPH 2016 poster; TVCG 2017). Small angles are put in a
+ * dynamic priority queue, smallest first, and removed by local operators (edge collapse, vertex
+ * relocation, edge flip, and a split of the local longest edge found by the longest-side propagation
+ * path). An operator is applied only when it keeps the topology, flips no face, does not make the local
+ * minimum angle worse and keeps the error within the bound. Only regions with bad triangles are changed,
+ * apart from an optional fidelity-only simplification pass that removes vertices the bound does not need.
+ *
+ * The bound is certified, not sampled: the distance to a triangle is convex, so over a triangle its
+ * maximum is reached at a corner; both directions of the Hausdorff distance are bounded that way with
+ * 1-to-4 refinement where needed, against a vtkStaticCellLocator built once on the input. An operator
+ * whose result cannot be certified within the bound is not applied.
+ *
+ * Input: vtkPolyData. Triangles are used as they are; quads, polygons and triangle strips are
+ * triangulated; vertices and lines are dropped with a warning; triangles that repeat a point are
+ * dropped with a warning. The surface must be 2-manifold (an edge shared by at most two triangles,
+ * the triangles around a point forming one fan): otherwise the filter fails with an error naming how
+ * many edges or points are at fault and one example. Points with NaN or infinite coordinates are an
+ * error too. Inconsistently oriented faces are re-oriented; a non-orientable surface (a Klein bottle)
+ * is cut along a seam that stays fixed. An empty input gives an empty output. The input is never
+ * modified.
+ *
+ * Output: the remeshed triangles (double precision points) with two cell arrays,
+ * `MinimumAngle` (degrees, the smallest angle of the cell) and `ApproximationError` (a certified
+ * upper bound of the distance from the cell to the input, world units), and field data summarising
+ * the run (see the *FieldName constants below). Input point and cell data are not carried over.
+ *
+ * @warning The minimum angle is a goal, the error bound is a guarantee. Where the angle cannot be
+ * reached within the bound and the caps, the filter stops cleanly, warns, and the `MinimumAngle` array
+ * shows the cells that fall short; GetReachedMinimumAngle() tells.
+ *
+ * @warning Point and cell data of the input are not interpolated onto the output.
+ *
+ * @sa vtkQuadricDecimation vtkStaticCellLocator vtkMeshQuality
+ */
+#ifndef vtkErrorBoundedRemesh_h
+#define vtkErrorBoundedRemesh_h
+
+#include "vtkErrorBoundedRemeshFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKERRORBOUNDEDREMESHFILTERS_EXPORT vtkErrorBoundedRemesh : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkErrorBoundedRemesh* New();
+  vtkTypeMacro(vtkErrorBoundedRemesh, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How MaximumHausdorffDistance is read.
+  enum HausdorffDistanceModes
+  {
+    RELATIVE_TO_DIAGONAL = 0, ///< a fraction of the input's bounding-box diagonal (default)
+    ABSOLUTE_DISTANCE = 1     ///< a distance in world units
+  };
+
+  ///@{
+  /**
+   * Minimal angle theta, in degrees: every angle of the output should be at least this. Default 30,
+   * range [0, 59]. Values of 30 to 40 are reachable on most surfaces.
+   */
+  vtkSetClampMacro(MinimumAngle, double, 0.0, 59.0);
+  vtkGetMacro(MinimumAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Error bound delta on the two-sided Hausdorff distance between output and input, read according to
+   * HausdorffDistanceMode: by default a fraction of the input's bounding-box diagonal (default 0.002,
+   * i.e. 0.2%), else an absolute distance. Must be > 0; range [0, VTK_DOUBLE_MAX].
+   */
+  vtkSetClampMacro(MaximumHausdorffDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumHausdorffDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * RELATIVE_TO_DIAGONAL (0, default) or ABSOLUTE_DISTANCE (1): how MaximumHausdorffDistance is read.
+   */
+  vtkSetClampMacro(HausdorffDistanceMode, int, RELATIVE_TO_DIAGONAL, ABSOLUTE_DISTANCE);
+  vtkGetMacro(HausdorffDistanceMode, int);
+  void SetHausdorffDistanceModeToRelative() { this->SetHausdorffDistanceMode(RELATIVE_TO_DIAGONAL); }
+  void SetHausdorffDistanceModeToAbsolute() { this->SetHausdorffDistanceMode(ABSOLUTE_DISTANCE); }
+  ///@}
+
+  ///@{
+  /**
+   * Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while the
+   * bound holds, which removes vertices the bound does not need (fewer output vertices, and the whole
+   * surface changes). Turn off to change the surface only around bad triangles. Default on.
+   */
+  vtkSetMacro(InitialSimplification, bool);
+  vtkGetMacro(InitialSimplification, bool);
+  vtkBooleanMacro(InitialSimplification, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Expert: smallest angle, in degrees, that a simplification collapse may create (unless the region
+   * already had a smaller one). Default 10, range [0, 59].
+   */
+  vtkSetClampMacro(SimplificationAngleGuard, double, 0.0, 59.0);
+  vtkGetMacro(SimplificationAngleGuard, double);
+  ///@}
+
+  ///@{
+  /** Allow edge flips in the angle pass and around new vertices. Default on. */
+  vtkSetMacro(AllowFlips, bool);
+  vtkGetMacro(AllowFlips, bool);
+  vtkBooleanMacro(AllowFlips, bool);
+  ///@}
+
+  ///@{
+  /** Relocate every vertex once more at the end when that raises its angles. Default on. */
+  vtkSetMacro(FinalRelocation, bool);
+  vtkGetMacro(FinalRelocation, bool);
+  vtkBooleanMacro(FinalRelocation, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Expert: cap on the number of output vertices that splits may reach; 0 (default) means
+   * 4 x (input vertices) + 1000. Range [0, VTK_INT_MAX].
+   */
+  vtkSetClampMacro(MaximumNumberOfVertices, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfVertices, int);
+  ///@}
+
+  ///@{
+  /**
+   * Expert: cap on the iterations of the angle pass; 0 (default) means 200 x (input triangles) + 10000.
+   * Range [0, VTK_ID_MAX].
+   */
+  vtkSetClampMacro(MaximumNumberOfIterations, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfIterations, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Expert: deepest 1-to-4 refinement used to certify one triangle against the bound (at most 4096
+   * pieces per triangle whatever the depth). Deeper accepts more operators near the bound but costs
+   * more. Default 10, range [0, 16].
+   */
+  vtkSetClampMacro(CertificationDepth, int, 0, 16);
+  vtkGetMacro(CertificationDepth, int);
+  ///@}
+
+  ///@{
+  /** Results of the last run. */
+  vtkGetMacro(AchievedMinimumAngle, double);
+  vtkGetMacro(AchievedMaximumError, double);
+  vtkGetMacro(AbsoluteErrorBound, double);
+  vtkGetMacro(ReachedMinimumAngle, bool);
+  ///@}
+
+  /// Names of the output arrays.
+  static const char* MinimumAngleArrayName() { return "MinimumAngle"; }
+  static const char* ApproximationErrorArrayName() { return "ApproximationError"; }
+
+protected:
+  vtkErrorBoundedRemesh();
+  ~vtkErrorBoundedRemesh() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double MinimumAngle = 30.0;
+  double MaximumHausdorffDistance = 0.002;
+  int HausdorffDistanceMode = RELATIVE_TO_DIAGONAL;
+  bool InitialSimplification = true;
+  double SimplificationAngleGuard = 10.0;
+  bool AllowFlips = true;
+  bool FinalRelocation = true;
+  int MaximumNumberOfVertices = 0;
+  vtkIdType MaximumNumberOfIterations = 0;
+  int CertificationDepth = 10;
+
+  double AchievedMinimumAngle = 0.0;
+  double AchievedMaximumError = 0.0;
+  double AbsoluteErrorBound = 0.0;
+  bool ReachedMinimumAngle = false;
+
+private:
+  vtkErrorBoundedRemesh(const vtkErrorBoundedRemesh&) = delete;
+  void operator=(const vtkErrorBoundedRemesh&) = delete;
+};
+
+#endif
