@@ -53,3 +53,47 @@ add_subdirectory(Applications)
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
+
+# ---- VTK mode: Python wrapping, install rules, package config -----------------------------------
+# (packaging; see docs/USAGE-packaging.md). The library, its public header and the ebremesh tool are
+# installed by vtk_module_build and Applications/; this block adds the Python package
+# `errorboundedremesh` and ErrorBoundedRemeshConfig.cmake so that find_package(ErrorBoundedRemesh)
+# gives the target ErrorBoundedRemesh::Filters to C++ applications.
+option(EBR_WRAP_PYTHON "Wrap ErrorBoundedRemesh::Filters for Python (package errorboundedremesh)" ON)
+set(EBR_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ErrorBoundedRemesh")
+# Installed binaries find the installed library (the Python module sits 4 levels below lib/).
+set_property(TARGET ebremesh APPEND PROPERTY INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+if(EBR_WRAP_PYTHON)
+  find_package(VTK REQUIRED COMPONENTS Python WrappingPythonCore)
+  vtk_module_python_default_destination(EBR_PYTHON_DESTINATION) # lib/python3.11/site-packages
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../../..")
+  vtk_module_wrap_python(
+    MODULES ErrorBoundedRemesh::Filters
+    TARGET ErrorBoundedRemesh::Python
+    PYTHON_PACKAGE errorboundedremesh
+    MODULE_DESTINATION "${EBR_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION "${EBR_CMAKE_DESTINATION}"
+    INSTALL_EXPORT ErrorBoundedRemeshPython
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF
+    WRAPPED_MODULES ebr_python_wrapped_modules)
+  unset(CMAKE_INSTALL_RPATH)
+  if(NOT ebr_python_wrapped_modules)
+    message(FATAL_ERROR "ErrorBoundedRemesh::Filters was not wrapped for Python")
+  endif()
+  # vtk_module_wrap_python does not write the package's __init__.py.
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/errorboundedremesh/__init__.py"
+    "${CMAKE_BINARY_DIR}/${EBR_PYTHON_DESTINATION}/errorboundedremesh/__init__.py" COPYONLY)
+  install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/errorboundedremesh/__init__.py"
+    DESTINATION "${EBR_PYTHON_DESTINATION}/errorboundedremesh" COMPONENT python)
+endif()
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/CMake/ErrorBoundedRemeshConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/${EBR_CMAKE_DESTINATION}/ErrorBoundedRemeshConfig.cmake"
+  INSTALL_DESTINATION "${EBR_CMAKE_DESTINATION}")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/${EBR_CMAKE_DESTINATION}/ErrorBoundedRemeshConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/${EBR_CMAKE_DESTINATION}/ErrorBoundedRemeshConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${EBR_CMAKE_DESTINATION}/ErrorBoundedRemeshConfigVersion.cmake"
+  DESTINATION "${EBR_CMAKE_DESTINATION}" COMPONENT development)

@@ -60,6 +60,18 @@ public:
     }
     triangle = static_cast<int>(cell);
   }
+  bool closestWithin(const ebr::Vec3& p, double radius, int& triangle, double& dist2) const override
+  {
+    double x[3] = { p[0], p[1], p[2] }, cp[3];
+    vtkIdType cell = -1;
+    int sub;
+    triangle = -1;
+    if (this->Locator->FindClosestPointWithinRadius(x, radius, cp, this->Cell, cell, sub, dist2) == 0 ||
+      cell < 0)
+      return false;
+    triangle = static_cast<int>(cell);
+    return true;
+  }
 
 private:
   vtkNew<vtkStaticCellLocator> Locator;

@@ -32,8 +32,23 @@ inline Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
  * (collinear) triangle is treated as the union of its edges. Returns the squared distance; `out` gets
  * the closest point.
  */
-inline double closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& out)
+/// Where the closest point lies: inside, at a corner (a, b, c) or on an edge (ab, bc, ca).
+enum Feature : int
 {
+  Inside = 0,
+  AtA = 1,
+  AtB = 2,
+  AtC = 3,
+  OnAB = 4,
+  OnBC = 5,
+  OnCA = 6
+};
+
+inline double closestOnTriangle(
+  const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& out, int* feature = nullptr)
+{
+  int dummy;
+  int& ft = feature ? *feature : dummy;
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const Vec3 n = ab.cross(ac);
   const double n2 = n.squaredNorm();
@@ -45,20 +60,24 @@ inline double closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, con
     double d1 = (p - q1).squaredNorm(), d2 = (p - q2).squaredNorm(), d3 = (p - q3).squaredNorm();
     if (d1 <= d2 && d1 <= d3)
     {
+      ft = OnAB;
       out = q1;
       return d1;
     }
     if (d2 <= d3)
     {
+      ft = OnBC;
       out = q2;
       return d2;
     }
+    ft = OnCA;
     out = q3;
     return d3;
   }
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0)
   {
+    ft = AtA;
     out = a;
     return ap.squaredNorm();
   }
@@ -66,12 +85,14 @@ inline double closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, con
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
   if (d3 >= 0 && d4 <= d3)
   {
+    ft = AtB;
     out = b;
     return bp.squaredNorm();
   }
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0)
   {
+    ft = OnAB;
     out = a + (d1 / (d1 - d3)) * ab;
     return (p - out).squaredNorm();
   }
@@ -79,22 +100,26 @@ inline double closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, con
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d6 >= 0 && d5 <= d6)
   {
+    ft = AtC;
     out = c;
     return cp.squaredNorm();
   }
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0)
   {
+    ft = OnCA;
     out = a + (d2 / (d2 - d6)) * ac;
     return (p - out).squaredNorm();
   }
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
   {
+    ft = OnBC;
     out = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
     return (p - out).squaredNorm();
   }
   // inside: distance to the plane
+  ft = Inside;
   const double dist = n.dot(ap);
   out = p - (dist / n2) * n;
   return dist * dist / n2;

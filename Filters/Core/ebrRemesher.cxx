@@ -101,7 +101,30 @@ struct Cand
 {
   Vec3 A, B, C;
   int Ref; // >= 0 existing face id, < 0 -(k+1) index into Proposal::Tris
+  Vec3 Center = Vec3::Zero();
+  double Radius = 0; // bounding sphere, to skip candidates that cannot be within the bound
+  Cand(const Vec3& a, const Vec3& b, const Vec3& c, int ref)
+    : A(a)
+    , B(b)
+    , C(c)
+    , Ref(ref)
+  {
+    Center = (a + b + c) / 3.0;
+    Radius = std::sqrt(std::max(
+      { (a - Center).squaredNorm(), (b - Center).squaredNorm(), (c - Center).squaredNorm() }));
+  }
 };
+
+// Keeps the candidates that can come within `reach` of some point of the sphere (center, radius):
+// the others can never be the closest within the bound, so dropping them changes no certificate.
+void pruneCandidates(const std::vector<Cand>& all, const Vec3& center, double radius, double reach,
+  std::vector<Cand>& out)
+{
+  out.clear();
+  for (const auto& c : all)
+    if ((c.Center - center).norm() <= radius + c.Radius + reach)
+      out.push_back(c);
+}
 
 struct Certificate
 {
@@ -196,8 +219,23 @@ private:
   VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid) const;
   double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
     const VInfo& ib, const VInfo& ic, double limit, double tol) const;
-  double boundRemeshPiece(
-    const Vec3 q[3], const VInfo inf[3], int depth, double limit, double tol, int& budget) const;
+  struct RPiece
+  {
+    Vec3 Q[3];
+    VInfo I[3];
+    int Depth;
+    double Lower, Upper;
+  };
+  struct IPiece
+  {
+    int P[3]; // rows
+    int W[3]; // witnesses (candidate indices)
+    int Depth;
+    double Lower, Upper;
+  };
+  void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
+  mutable std::vector<RPiece> RHeap;
+  std::vector<IPiece> IHeap;
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
     std::vector<int>& witnesses);
   double inputDistanceTo(const Vec3& x, int tri) const
@@ -224,6 +262,8 @@ private:
   double Theta = 0;
   std::vector<std::array<int, 3>> InAdj;
   std::vector<int> InVFStart, InVF; // input vertex -> faces (compressed rows)
+  std::vector<Vec3> InCenter;       // input triangle bounding spheres
+  std::vector<double> InRadius;
   std::vector<VInfo> VI;
   std::vector<double> FErr;
   std::vector<std::vector<int>> InWit;
@@ -254,7 +294,9 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  bool Trace = std::getenv("EBR_TRACE") != nullptr;
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0;
+  long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0;
+  int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
   double ProgressLo = 0, ProgressHi = 1;
   long long ProgressTick = 0;
 
@@ -329,6 +371,15 @@ bool Remesher::setUp()
     for (int f = 0; f < nt; ++f)
       for (int v : InT[f])
         InVF[fill[v]++] = f;
+  }
+  InCenter.resize(nt);
+  InRadius.resize(nt);
+  for (int f = 0; f < nt; ++f)
+  {
+    const Vec3 &a = InP[InT[f][0]], &b = InP[InT[f][1]], &c = InP[InT[f][2]];
+    InCenter[f] = (a + b + c) / 3.0;
+    InRadius[f] = std::sqrt(std::max({ (a - InCenter[f]).squaredNorm(),
+      (b - InCenter[f]).squaredNorm(), (c - InCenter[f]).squaredNorm() }));
   }
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
@@ -410,49 +461,69 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3) const
   VInfo r;
   r.F = Invalid;
   r.D = Inf;
+  int feat = Inside;
+  auto eval = [&](int g, int& ft) {
+    const auto& t = InT[g];
+    Vec3 q;
+    return std::sqrt(closestOnTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]], q, &ft));
+  };
   for (int h : { hint, hint2, hint3 })
-    if (h != Invalid)
+    if (h != Invalid && h != r.F)
     {
-      double d = inputDistanceTo(x, h);
+      int ft;
+      double d = eval(h, ft);
       if (d < r.D)
       {
         r.D = d;
         r.F = h;
+        feat = ft;
       }
     }
   if (r.F == Invalid)
     return queryPoint(x);
-  // steepest descent over the faces that share a vertex with the current one
-  for (int step = 0; step < 64; ++step)
+  // Descent to a local minimum of the distance over the input: from the current face, move to the
+  // neighbour across the edge, or around the corner, where the closest point sits, while that is
+  // strictly closer. Each step looks at one to a handful of faces.
+  for (int step = 0; step < 256 && feat != Inside; ++step)
   {
-    int best = r.F;
+    int best = r.F, bestFeat = feat;
     double bd = r.D;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int v = InT[r.F][k];
-      for (int i = InVFStart[v]; i < InVFStart[v + 1]; ++i)
+    auto consider = [&](int g) {
+      if (g == Invalid || g == r.F)
+        return;
+      int ft;
+      double d = eval(g, ft);
+      if (d < bd || (d == bd && g < best))
       {
-        const int g = InVF[i];
-        if (g == r.F)
-          continue;
-        double d = inputDistanceTo(x, g);
-        if (d < bd || (d == bd && g < best))
-        {
-          bd = d;
-          best = g;
-        }
+        bd = d;
+        best = g;
+        bestFeat = ft;
       }
+    };
+    if (feat >= OnAB)
+      consider(InAdj[r.F][feat - OnAB]);
+    else
+    {
+      const int v = InT[r.F][feat - AtA];
+      for (int i = InVFStart[v]; i < InVFStart[v + 1]; ++i)
+        consider(InVF[i]);
     }
     if (best == r.F || !(bd < r.D))
       break;
     r.F = best;
     r.D = bd;
+    feat = bestFeat;
   }
-  if (r.D > 0.8 * Delta)
+  if (r.D > Delta)
   {
-    VInfo e = queryPoint(x);
-    if (e.F != Invalid && e.D < r.D)
-      return e;
+    // would be a rejection: let the exact query decide whether a closer face was missed
+    int f;
+    double d2;
+    if (Q.closestWithin(x, Delta, f, d2) && f != Invalid && std::sqrt(d2) < r.D)
+    {
+      r.F = f;
+      r.D = std::sqrt(d2);
+    }
   }
   return r;
 }
@@ -471,76 +542,124 @@ Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
 // ================================================================================================
 // Certified error measure (section 2.1 of the paper, with bounds instead of samples)
 
-// Remesh-to-input: max over the piece of d(x, M_I) <= min_T max_i d(q_i, T) (convexity), and
-// <= max_i d(q_i, M_I) + r (1-Lipschitz). Refine 1-to-4 while the bound exceeds `limit`, or while it
-// is more than `tol` above the corner distances (reporting).
-double Remesher::boundRemeshPiece(
-  const Vec3 q[3], const VInfo inf[3], int depth, double limit, double tol, int& budget) const
+// Remesh-to-input: over a piece (a sub-triangle), max d(x, M_I) <= min_T max_i d(q_i, T) (the distance
+// to one input triangle T is convex) and <= max_i d(q_i, M_I) + longest_edge / sqrt(3) (1-Lipschitz).
+// Refinement is best first: the piece with the largest upper bound is split 1-to-4 next, so the
+// maximum of the frontier's upper bounds is a valid bound at every moment. It stops when that maximum
+// is within `limit` and within `tol` of the largest distance seen (a true lower bound), when a corner
+// is farther than `limit` (a proven violation), or when depth or budget run out.
+void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
 {
-  const double lower = std::max({ inf[0].D, inf[1].D, inf[2].D });
-  if (lower > limit)
-    return lower;
-  double upper = lower + coverRadius(q[0], q[1], q[2]);
-  if (upper > limit || upper - lower > tol)
+  const Vec3* q = pc.Q;
+  pc.Lower = std::max({ pc.I[0].D, pc.I[1].D, pc.I[2].D });
+  double upper = pc.Lower + coverRadius(q[0], q[1], q[2]);
+  // good enough already (or hopeless): the convexity bound cannot change the decision
+  const double enough = std::max(pc.Lower + tol, pc.Lower);
+  if ((upper <= limit && upper <= enough) || pc.Lower > limit)
   {
-    int cand[12];
-    int nc = 0;
-    auto add = [&](int f) {
-      if (f == Invalid)
-        return;
-      for (int i = 0; i < nc; ++i)
-        if (cand[i] == f)
-          return;
-      cand[nc++] = f;
-    };
-    for (int j = 0; j < 3; ++j)
-      add(inf[j].F);
-    for (int j = 0; j < 3 && nc < 12; ++j)
-      if (inf[j].F != Invalid)
-        for (int k = 0; k < 3 && nc < 12; ++k)
-          add(InAdj[inf[j].F][k]);
-    for (int i = 0; i < nc; ++i)
-    {
-      double m = 0;
-      for (int j = 0; j < 3 && m < upper; ++j)
-        m = std::max(m, inputDistanceTo(q[j], cand[i]));
-      upper = std::min(upper, m);
-    }
+    pc.Upper = upper;
+    return;
   }
-  if ((upper <= limit && upper - lower <= tol) || depth >= Opt.certifyDepth || budget <= 0)
-    return upper;
-  budget -= 4;
-  // subdivide
-  Vec3 m01 = 0.5 * (q[0] + q[1]), m12 = 0.5 * (q[1] + q[2]), m20 = 0.5 * (q[2] + q[0]);
-  VInfo i01 = queryNear(m01, inf[0].F, inf[1].F), i12 = queryNear(m12, inf[1].F, inf[2].F),
-        i20 = queryNear(m20, inf[2].F, inf[0].F);
-  const Vec3 c0[3] = { q[0], m01, m20 }, c1[3] = { m01, q[1], m12 }, c2[3] = { m20, m12, q[2] },
-             c3[3] = { m01, m12, m20 };
-  const VInfo n0[3] = { inf[0], i01, i20 }, n1[3] = { i01, inf[1], i12 }, n2[3] = { i20, i12, inf[2] },
-              n3[3] = { i01, i12, i20 };
-  double b = boundRemeshPiece(c0, n0, depth + 1, limit, tol, budget);
-  if (b > limit)
-    return b;
-  b = std::max(b, boundRemeshPiece(c1, n1, depth + 1, limit, tol, budget));
-  if (b > limit)
-    return b;
-  b = std::max(b, boundRemeshPiece(c2, n2, depth + 1, limit, tol, budget));
-  if (b > limit)
-    return b;
-  return std::max(b, boundRemeshPiece(c3, n3, depth + 1, limit, tol, budget));
+  int cand[12];
+  int nc = 0;
+  auto add = [&](int f) {
+    if (f == Invalid)
+      return;
+    for (int i = 0; i < nc; ++i)
+      if (cand[i] == f)
+        return;
+    cand[nc++] = f;
+  };
+  for (int j = 0; j < 3; ++j)
+    add(pc.I[j].F);
+  for (int j = 0; j < 3 && nc < 12; ++j)
+    if (pc.I[j].F != Invalid)
+      for (int k = 0; k < 3 && nc < 12; ++k)
+        add(InAdj[pc.I[j].F][k]);
+  for (int i = 0; i < nc; ++i)
+  {
+    // a triangle can bound the piece only if every corner can be within `upper` of it
+    const Vec3& c = InCenter[cand[i]];
+    const double reach = InRadius[cand[i]] + upper;
+    if ((q[0] - c).squaredNorm() > reach * reach || (q[1] - c).squaredNorm() > reach * reach ||
+      (q[2] - c).squaredNorm() > reach * reach)
+      continue;
+    double m = 0;
+    for (int j = 0; j < 3 && m < upper; ++j)
+      m = (pc.I[j].F == cand[i]) ? std::max(m, pc.I[j].D) : std::max(m, inputDistanceTo(q[j], cand[i]));
+    upper = std::min(upper, m);
+    if (upper <= limit && upper <= enough)
+      break;
+  }
+  pc.Upper = upper;
 }
 
 double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
   const VInfo& ib, const VInfo& ic, double limit, double tol) const
 {
-  const Vec3 q[3] = { a, b, c };
-  const VInfo inf[3] = { ia, ib, ic };
+  auto& heap = RHeap;
+  heap.clear();
+  auto less = [](const RPiece& x, const RPiece& y) { return x.Upper < y.Upper; };
+  RPiece root;
+  root.Q[0] = a;
+  root.Q[1] = b;
+  root.Q[2] = c;
+  root.I[0] = ia;
+  root.I[1] = ib;
+  root.I[2] = ic;
+  root.Depth = 0;
+  evalRemeshPiece(root, limit, tol);
+  ++RCalls;
+  double lower = root.Lower;
+  heap.push_back(root);
   int budget = PieceBudget;
-  return boundRemeshPiece(q, inf, 0, limit, tol, budget);
+  while (true)
+  {
+    const RPiece& top = heap.front();
+    if (lower > limit)
+    {
+      ++RViol;
+      return lower; // a point of the face is provably farther than the limit
+    }
+    if (top.Upper <= limit && top.Upper - lower <= tol)
+      return top.Upper;
+    if (top.Depth >= Opt.certifyDepth || budget <= 0)
+    {
+      ++RExhaust;
+      return top.Upper;
+    }
+    std::pop_heap(heap.begin(), heap.end(), less);
+    RPiece pc = heap.back();
+    heap.pop_back();
+    budget -= 4;
+    RSplits += 1;
+    const Vec3* q = pc.Q;
+    const Vec3 m01 = 0.5 * (q[0] + q[1]), m12 = 0.5 * (q[1] + q[2]), m20 = 0.5 * (q[2] + q[0]);
+    const VInfo i01 = queryNear(m01, pc.I[0].F, pc.I[1].F), i12 = queryNear(m12, pc.I[1].F, pc.I[2].F),
+                i20 = queryNear(m20, pc.I[2].F, pc.I[0].F);
+    const Vec3 cq[4][3] = { { q[0], m01, m20 }, { m01, q[1], m12 }, { m20, m12, q[2] }, { m01, m12, m20 } };
+    const VInfo ci[4][3] = { { pc.I[0], i01, i20 }, { i01, pc.I[1], i12 }, { i20, i12, pc.I[2] },
+      { i01, i12, i20 } };
+    for (int k = 0; k < 4; ++k)
+    {
+      RPiece ch;
+      for (int j = 0; j < 3; ++j)
+      {
+        ch.Q[j] = cq[k][j];
+        ch.I[j] = ci[k][j];
+      }
+      ch.Depth = pc.Depth + 1;
+      evalRemeshPiece(ch, limit, tol);
+      lower = std::max(lower, ch.Lower);
+      heap.push_back(ch);
+      std::push_heap(heap.begin(), heap.end(), less);
+    }
+  }
 }
 
 // Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
-// triangles (a subset of the remesh: distances to it can only be larger, the safe side).
+// triangles (a subset of the remesh: distances to it can only be larger, the safe side), best first
+// as above. The witnesses are the candidates the final frontier's bounds rest on.
 double Remesher::boundInputTriangle(
   int t, const std::vector<Cand>& cands, double limit, double tol, std::vector<int>& witnesses)
 {
@@ -548,11 +667,6 @@ double Remesher::boundInputTriangle(
   witnesses.clear();
   if (nc == 0)
     return Inf;
-  struct Piece
-  {
-    int P[3]; // row ids
-    int Depth;
-  };
   // Rows: for each point, its position (3 doubles) then its distance to every candidate
   const int stride = 3 + nc;
   Rows.clear();
@@ -566,19 +680,9 @@ double Remesher::boundInputTriangle(
     return id;
   };
   auto rowPos = [&](int r) { return Vec3(Rows[r * stride], Rows[r * stride + 1], Rows[r * stride + 2]); };
-  const auto& T = InT[t];
-  std::vector<Piece> stack;
-  stack.push_back({ { addRow(InP[T[0]]), addRow(InP[T[1]]), addRow(InP[T[2]]) }, 0 });
-  int budget = PieceBudget;
-  double bound = 0;
-  while (!stack.empty())
-  {
-    Piece pc = stack.back();
-    stack.pop_back();
+  auto eval = [&](IPiece& pc) {
     const double* r[3] = { &Rows[pc.P[0] * stride + 3], &Rows[pc.P[1] * stride + 3],
       &Rows[pc.P[2] * stride + 3] };
-    double conv = Inf;
-    int convArg = 0;
     double lower = 0;
     int arg[3] = { 0, 0, 0 };
     for (int j = 0; j < 3; ++j)
@@ -592,8 +696,8 @@ double Remesher::boundInputTriangle(
         }
       lower = std::max(lower, m);
     }
-    if (lower > limit)
-      return lower;
+    double conv = Inf;
+    int convArg = 0;
     for (int i = 0; i < nc; ++i)
     {
       double m = std::max({ r[0][i], r[1][i], r[2][i] });
@@ -603,37 +707,82 @@ double Remesher::boundInputTriangle(
         convArg = i;
       }
     }
-    Vec3 q0 = rowPos(pc.P[0]), q1 = rowPos(pc.P[1]), q2 = rowPos(pc.P[2]);
-    double lip = lower + coverRadius(q0, q1, q2);
-    double upper = std::min(conv, lip);
-    if ((upper <= limit && upper - lower <= tol) || pc.Depth >= Opt.certifyDepth || budget <= 0)
+    const double lip = lower + coverRadius(rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]));
+    pc.Lower = lower;
+    if (conv <= lip)
     {
-      if (upper > limit)
-        return upper;
-      bound = std::max(bound, upper);
-      if (conv <= lip)
-        witnesses.push_back(cands[convArg].Ref);
-      else
-        for (int j = 0; j < 3; ++j)
-          witnesses.push_back(cands[arg[j]].Ref);
-      continue;
+      pc.Upper = conv;
+      pc.W[0] = pc.W[1] = pc.W[2] = convArg;
     }
+    else
+    {
+      pc.Upper = lip;
+      pc.W[0] = arg[0];
+      pc.W[1] = arg[1];
+      pc.W[2] = arg[2];
+    }
+  };
+  auto less = [](const IPiece& x, const IPiece& y) { return x.Upper < y.Upper; };
+  auto& heap = IHeap;
+  heap.clear();
+  const auto& T = InT[t];
+  IPiece root;
+  root.P[0] = addRow(InP[T[0]]);
+  root.P[1] = addRow(InP[T[1]]);
+  root.P[2] = addRow(InP[T[2]]);
+  root.Depth = 0;
+  eval(root);
+  double lower = root.Lower;
+  heap.push_back(root);
+  int budget = PieceBudget;
+  double result;
+  while (true)
+  {
+    const IPiece& top = heap.front();
+    if (lower > limit)
+      return lower;
+    if ((top.Upper <= limit && top.Upper - lower <= tol) || top.Depth >= Opt.certifyDepth ||
+      budget <= 0)
+    {
+      result = top.Upper;
+      break;
+    }
+    std::pop_heap(heap.begin(), heap.end(), less);
+    IPiece pc = heap.back();
+    heap.pop_back();
     budget -= 4;
-    int m01 = addRow(0.5 * (q0 + q1)), m12 = addRow(0.5 * (q1 + q2)), m20 = addRow(0.5 * (q2 + q0));
-    stack.push_back({ { pc.P[0], m01, m20 }, pc.Depth + 1 });
-    stack.push_back({ { m01, pc.P[1], m12 }, pc.Depth + 1 });
-    stack.push_back({ { m20, m12, pc.P[2] }, pc.Depth + 1 });
-    stack.push_back({ { m01, m12, m20 }, pc.Depth + 1 });
+    const Vec3 q0 = rowPos(pc.P[0]), q1 = rowPos(pc.P[1]), q2 = rowPos(pc.P[2]);
+    const int m01 = addRow(0.5 * (q0 + q1)), m12 = addRow(0.5 * (q1 + q2)), m20 = addRow(0.5 * (q2 + q0));
+    const int kids[4][3] = { { pc.P[0], m01, m20 }, { m01, pc.P[1], m12 }, { m20, m12, pc.P[2] },
+      { m01, m12, m20 } };
+    for (const auto& k : kids)
+    {
+      IPiece ch;
+      ch.P[0] = k[0];
+      ch.P[1] = k[1];
+      ch.P[2] = k[2];
+      ch.Depth = pc.Depth + 1;
+      eval(ch);
+      lower = std::max(lower, ch.Lower);
+      heap.push_back(ch);
+      std::push_heap(heap.begin(), heap.end(), less);
+    }
   }
+  if (result > limit)
+    return result;
+  for (const auto& pc : heap)
+    for (int w : pc.W)
+      witnesses.push_back(cands[w].Ref);
   std::sort(witnesses.begin(), witnesses.end());
   witnesses.erase(std::unique(witnesses.begin(), witnesses.end()), witnesses.end());
-  return bound;
+  return result;
 }
 
 // Fidelity constraint of a proposal: every new triangle and every input face whose certificate
 // names a removed or changed face must be certified within delta.
 bool Remesher::certify(const Proposal& p, Certificate& c)
 {
+  ++CertifyCalls;
   c.TriBound.assign(p.Tris.size(), 0.0);
   c.Affected.clear();
   c.AffectedBound.clear();
@@ -642,7 +791,10 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   {
     c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F);
     if (c.MovedInfo.D > Delta)
+    {
+      ++FailVertex;
       return false;
+    }
   }
   if (p.HasNew)
   {
@@ -665,6 +817,19 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       return c.MovedInfo;
     return VI[v];
   };
+  // Screening: a point of a new triangle farther than delta from the input disproves the proposal.
+  // Centroids and edge midpoints find most violations before any certificate is refined.
+  for (const auto& t : p.Tris)
+  {
+    const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c3 = pos(p, t.V[2]);
+    const int ha = info(t.V[0]).F, hb = info(t.V[1]).F, hc = info(t.V[2]).F;
+    if (queryNear((a + b + c3) / 3.0, ha, hb, hc).D > Delta || queryNear(0.5 * (a + b), ha, hb).D > Delta ||
+      queryNear(0.5 * (b + c3), hb, hc).D > Delta || queryNear(0.5 * (c3 + a), hc, ha).D > Delta)
+    {
+      ++FailScreen;
+      return false;
+    }
+  }
   // remesh -> input
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
@@ -672,7 +837,10 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     double b = boundRemeshTriangle(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), info(t.V[0]),
       info(t.V[1]), info(t.V[2]), Delta, Inf);
     if (b > Delta)
+    {
+      ++FailR2I;
       return false;
+    }
     c.TriBound[k] = b;
   }
   // input -> remesh: the input faces whose witnesses are removed or changed
@@ -701,7 +869,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
     const auto& t = p.Tris[k];
-    base.push_back({ pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1 });
+    base.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
   }
   ++FaceStampNow;
   const int ringStamp = FaceStampNow;
@@ -718,23 +886,31 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
         {
           FaceStamp[f] = ringStamp;
           auto fv = M.faceVertices(f);
-          base.push_back({ M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f });
+          base.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f);
         }
     }
-  std::vector<Cand> cands;
+  std::vector<Cand> all, cands;
   std::vector<int> wit;
   for (int t : c.Affected)
   {
-    cands = base;
+    all = base;
     for (int w : InWit[t])
       if (FaceStamp[w] != ringStamp)
       {
         auto fv = M.faceVertices(w);
-        cands.push_back({ M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w });
+        all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
       }
+    const auto& T = InT[t];
+    const Vec3 tc = (InP[T[0]] + InP[T[1]] + InP[T[2]]) / 3.0;
+    const double tr = std::sqrt(std::max({ (InP[T[0]] - tc).squaredNorm(),
+      (InP[T[1]] - tc).squaredNorm(), (InP[T[2]] - tc).squaredNorm() }));
+    pruneCandidates(all, tc, tr, Delta, cands);
     double b = boundInputTriangle(t, cands, Delta, Inf, wit);
     if (b > Delta)
+    {
+      ++FailI2R;
       return false;
+    }
     c.AffectedBound.push_back(b);
     c.Witnesses.push_back(wit);
   }
@@ -904,15 +1080,22 @@ bool Remesher::tryCollapse(int h, double alpha, bool simplifying)
       continue;
     const Vec3 pk = M.position(keep), pr = M.position(rm);
     const bool brm = rm == va ? ba : bb, bkeep = keep == va ? ba : bb;
+    // both directions lead to the same mesh for the same position: try each position once
+    auto add = [&](const Vec3& at) {
+      for (int i = 0; i < n; ++i)
+        if (tries[i].P == at)
+          return;
+      tries[n++] = { hh, at };
+    };
     if (M.isLocked(keep) || (bkeep && !brm))
-      tries[n++] = { hh, pk };
+      add(pk);
     else if (brm && !bkeep)
-      tries[n++] = { hh, pr };
+      add(pr);
     else
     {
-      tries[n++] = { hh, mid };
-      tries[n++] = { hh, pk };
-      tries[n++] = { hh, pr };
+      add(mid);
+      add(pk);
+      add(pr);
     }
   }
   Proposal p;
@@ -1364,7 +1547,7 @@ void Remesher::anglePass()
         }
       }
     }
-    if (Trace)
+    if (Trace > 1)
       std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f, alpha,
         done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
     if (!done)
@@ -1490,7 +1673,7 @@ void Remesher::extract()
           {
             FaceStamp[g] = FaceStampNow;
             auto gv = M.faceVertices(g);
-            cands.push_back({ M.position(gv[0]), M.position(gv[1]), M.position(gv[2]), g });
+            cands.emplace_back(M.position(gv[0]), M.position(gv[1]), M.position(gv[2]), g);
           }
       }
     }
@@ -1522,25 +1705,40 @@ bool Remesher::run()
   Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 16);
   if (!setUp())
     return false;
+  auto lap = [&](const char* what) {
+    if (!Trace)
+      return;
+    static auto last = std::chrono::steady_clock::now();
+    auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
+      std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
+    std::fprintf(stderr, "   r2i bounds %lld, splits %lld viol %lld exhaust %lld\n", RCalls, RSplits, RViol, RExhaust);
+    last = now;
+  };
+  lap("setup");
   if (Opt.initialSimplification)
   {
     ProgressLo = 0.0;
     ProgressHi = 0.4;
     simplify();
   }
+  lap("simplify");
   if (!Aborted)
   {
     ProgressLo = 0.4;
     ProgressHi = 0.9;
     anglePass();
   }
+  lap("angle");
   if (!Aborted && Opt.finalRelocation)
   {
     ProgressLo = 0.9;
     ProgressHi = 1.0;
     finalRelocation();
   }
+  lap("final");
   extract();
+  lap("extract");
   if (S.hitVertexCap)
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
   if (S.hitOperationCap)

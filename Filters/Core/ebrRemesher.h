@@ -58,6 +58,12 @@ public:
   virtual ~ClosestPointQuery() = default;
   /// Closest point on the input to p: fills the input triangle id and the squared distance.
   virtual void closest(const Vec3& p, int& triangle, double& dist2) const = 0;
+  /// Like closest(), but may stop early and return false when nothing lies within `radius`.
+  virtual bool closestWithin(const Vec3& p, double radius, int& triangle, double& dist2) const
+  {
+    closest(p, triangle, dist2);
+    return triangle >= 0 && dist2 <= radius * radius;
+  }
 };
 
 /// Reference implementation by brute force, for tests and tiny inputs.
