@@ -1,0 +1,211 @@
+<!--
+  Server-manager XML of vtkErrorBoundedRemesh (Filters/vtkErrorBoundedRemesh.h).
+  Every default and every range below mirrors the C++ header exactly (default values and
+  vtkSetClampMacro ranges); Plugin/Testing/TestPluginXMLMatchesHeader.py checks that.
+  Ranges whose upper end is VTK_DOUBLE_MAX / VTK_INT_MAX / VTK_ID_MAX are given with a min only:
+  an open upper end is what those clamps mean, and a max of 1e308 would make the GUI show a useless slider.
+-->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ErrorBoundedRemesh"
+                 class="vtkErrorBoundedRemesh"
+                 label="Error-Bounded Remesh">
+      <Documentation
+        short_help="Remesh a triangle surface so that every angle is at least a minimum while the Hausdorff distance to the input stays below a bound."
+        long_help="Error-bounded surface remeshing with minimal angle elimination (Hu, Yan, Benes et al., TVCG 2017).">
+        Small angles are put in a priority queue, smallest first, and removed by local operators
+        (edge collapse, vertex relocation, edge flip, split of the local longest edge). An operator is
+        applied only when it keeps the topology, flips no face, does not make the local minimum angle
+        worse, and keeps the two-sided Hausdorff distance to the input within the bound; the bound is
+        certified, not sampled. The minimum angle is a goal, the error bound is a guarantee.
+        The input must be a 2-manifold polygonal surface (vtkPolyData); polygons and strips are
+        triangulated, vertices and lines are dropped. The output has two cell arrays, MinimumAngle
+        (degrees, smallest angle of the cell) and ApproximationError (certified upper bound of the
+        distance from the cell to the input, world units), and field data summarising the run.
+        Input point and cell data are not carried over.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The triangle surface to remesh (vtkPolyData, 2-manifold).
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="MinimumAngle"
+                            label="Minimum Angle"
+                            command="SetMinimumAngle"
+                            number_of_elements="1"
+                            default_values="30.0">
+        <DoubleRangeDomain name="range" min="0.0" max="59.0"/>
+        <Documentation>
+          Minimal angle theta, in degrees: every angle of the output should be at least this.
+          Default 30, range [0, 59]. Values of 30 to 40 are reachable on most surfaces. This is a goal:
+          where it cannot be reached within the error bound, the filter stops cleanly and warns.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumHausdorffDistance"
+                            label="Maximum Hausdorff Distance"
+                            command="SetMaximumHausdorffDistance"
+                            number_of_elements="1"
+                            default_values="0.002">
+        <DoubleRangeDomain name="range" min="0.0"/>
+        <Documentation>
+          Error bound delta on the two-sided Hausdorff distance between output and input, read
+          according to Hausdorff Distance Mode: by default a fraction of the input's bounding-box
+          diagonal (default 0.002, i.e. 0.2%), else an absolute distance in world units.
+          Must be greater than 0; range [0, VTK_DOUBLE_MAX].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="HausdorffDistanceMode"
+                         label="Hausdorff Distance Mode"
+                         command="SetHausdorffDistanceMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Relative to bounding-box diagonal"/>
+          <Entry value="1" text="Absolute distance"/>
+        </EnumerationDomain>
+        <Documentation>
+          How Maximum Hausdorff Distance is read: relative to the input's bounding-box diagonal
+          (0, default) or as an absolute distance in world units (1).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="InitialSimplification"
+                         label="Initial Simplification"
+                         command="SetInitialSimplification"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while
+          the bound holds, which removes vertices the bound does not need (fewer output vertices, and
+          the whole surface changes). Turn off to change the surface only around bad triangles.
+          Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SimplificationAngleGuard"
+                            label="Simplification Angle Guard"
+                            command="SetSimplificationAngleGuard"
+                            number_of_elements="1"
+                            default_values="10.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="59.0"/>
+        <Documentation>
+          Expert: smallest angle, in degrees, that a simplification collapse may create (unless the
+          region already had a smaller one). Default 10, range [0, 59].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="AllowFlips"
+                         label="Allow Flips"
+                         command="SetAllowFlips"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Allow edge flips in the angle pass and around new vertices. Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FinalRelocation"
+                         label="Final Relocation"
+                         command="SetFinalRelocation"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Relocate every vertex once more at the end when that raises its angles. Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaximumNumberOfVertices"
+                         label="Maximum Number Of Vertices"
+                         command="SetMaximumNumberOfVertices"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Expert: cap on the number of output vertices that splits may reach; 0 (default) means
+          4 x (input vertices) + 1000. Range [0, VTK_INT_MAX].
+        </Documentation>
+      </IntVectorProperty>
+
+      <IdTypeVectorProperty name="MaximumNumberOfIterations"
+                            label="Maximum Number Of Iterations"
+                            command="SetMaximumNumberOfIterations"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Expert: cap on the iterations of the angle pass; 0 (default) means
+          200 x (input triangles) + 10000. Range [0, VTK_ID_MAX]; negative values are clamped to 0.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <IntVectorProperty name="CertificationDepth"
+                         label="Certification Depth"
+                         command="SetCertificationDepth"
+                         number_of_elements="1"
+                         default_values="24"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="40"/>
+        <Documentation>
+          Expert: deepest longest-edge bisection used to certify one triangle against the bound (at
+          most 2048 bisections per triangle whatever the depth). Deeper accepts more operators near
+          the bound but costs more. Default 24, range [0, 40].
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- Results of the last run (read-only). The same values are in the output's field data. -->
+      <DoubleVectorProperty name="AchievedMinimumAngle"
+                            command="GetAchievedMinimumAngle"
+                            information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Result: the smallest angle of the output, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AchievedMaximumError"
+                            command="GetAchievedMaximumError"
+                            information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Result: the largest certified distance bound of an output cell to the input, world units.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AbsoluteErrorBound"
+                            command="GetAbsoluteErrorBound"
+                            information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Result: the error bound of the last run in world units (Maximum Hausdorff Distance, scaled
+          by the bounding-box diagonal in relative mode).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ReachedMinimumAngle"
+                         command="GetReachedMinimumAngle"
+                         information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Result: 1 when every output angle is at least Minimum Angle, 0 when the filter stopped short.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Mesh Processing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,31 @@
+# cmake -DSOURCE_DIR= -DBINARY_DIR= -DPREFIX= -DGENERATOR= [-DMAKE_PROGRAM=] [-DCXX_COMPILER=]
+#       -P BuildAndRunExample.cmake
+# Configures Examples/Cxx against the installed tree only (CMAKE_PREFIX_PATH=PREFIX, no VTK_DIR: the
+# package config must find VTK itself), builds it with one job and runs it.
+file(REMOVE_RECURSE "${BINARY_DIR}")
+set(args -S "${SOURCE_DIR}" -B "${BINARY_DIR}" -G "${GENERATOR}" "-DCMAKE_PREFIX_PATH=${PREFIX}"
+  -DCMAKE_BUILD_TYPE=Release)
+if(MAKE_PROGRAM)
+  list(APPEND args "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
+endif()
+if(CXX_COMPILER)
+  list(APPEND args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+endif()
+foreach(step IN ITEMS configure build run)
+  if(step STREQUAL "configure")
+    set(cmd "${CMAKE_COMMAND}" ${args})
+  elseif(step STREQUAL "build")
+    set(cmd "${CMAKE_COMMAND}" --build "${BINARY_DIR}" -j 1)
+  else()
+    set(cmd "${BINARY_DIR}/remesh_sphere")
+  endif()
+  execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "example ${step} failed (${rc})")
+  endif()
+endforeach()
+if(NOT out MATCHES "ok")
+  message(FATAL_ERROR "remesh_sphere did not report ok")
+endif()
+message("remesh_sphere: ok")

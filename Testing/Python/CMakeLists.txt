@@ -1,0 +1,61 @@
+# Packaging tests of the VTK mode: the Python wrapping (build tree and install tree), the install
+# rules and ErrorBoundedRemeshConfig.cmake (a C++ application built against the installed tree), the
+# ParaView XML against the header, and Examples/Python/remesh_report.py.
+# Tests are named ebr.packaging.*; `ctest -R ebr.packaging` runs them all.
+find_package(Python3 REQUIRED COMPONENTS Interpreter) # /usr/bin/python3 via -DPython3_EXECUTABLE
+vtk_module_python_default_destination(ebr_site) # lib/python3.11/site-packages, as in the top level
+
+set(ebr_src "${PROJECT_SOURCE_DIR}")
+set(ebr_build_site "${CMAKE_BINARY_DIR}/${ebr_site}")
+set(ebr_prefix "${CMAKE_CURRENT_BINARY_DIR}/install")
+set(ebr_install_site "${ebr_prefix}/${ebr_site}")
+
+# (a) Python from the build tree
+add_test(NAME ebr.packaging.python.build
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestErrorBoundedRemeshPython.py" "${ebr_build_site}")
+set_tests_properties(ebr.packaging.python.build PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_build_site}" TIMEOUT 300)
+
+# the ParaView XML mirrors the header, and the wrapped class has the header's defaults and clamps
+add_test(NAME ebr.packaging.xml_matches_header
+  COMMAND "${Python3_EXECUTABLE}" "${ebr_src}/Plugin/Testing/TestPropertiesMatchHeader.py"
+    "${ebr_src}/Filters/vtkErrorBoundedRemesh.h" "${ebr_src}/Plugin/ErrorBoundedRemesh/ErrorBoundedRemesh.xml"
+    --wrapped)
+set_tests_properties(ebr.packaging.xml_matches_header PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_build_site}" TIMEOUT 120)
+
+# (b) install into a fresh prefix inside the build tree and check what is there
+add_test(NAME ebr.packaging.install
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${ebr_prefix}
+    -DSITE=${ebr_site} -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallAndCheck.cmake")
+set_tests_properties(ebr.packaging.install PROPERTIES FIXTURES_SETUP ebr_installed TIMEOUT 300)
+
+add_test(NAME ebr.packaging.python.install
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestErrorBoundedRemeshPython.py" "${ebr_install_site}")
+set_tests_properties(ebr.packaging.python.install PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_install_site}" FIXTURES_REQUIRED ebr_installed TIMEOUT 300)
+
+# the installed tool finds the installed library (RUNPATH), without LD_LIBRARY_PATH
+add_test(NAME ebr.packaging.ebremesh.install COMMAND "${ebr_prefix}/${CMAKE_INSTALL_BINDIR}/ebremesh" --help)
+set_tests_properties(ebr.packaging.ebremesh.install PROPERTIES FIXTURES_REQUIRED ebr_installed TIMEOUT 60)
+
+# (c) Examples/Cxx: configure, build (-j1) and run a C++ app with find_package(ErrorBoundedRemesh)
+add_test(NAME ebr.packaging.example.cxx
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${ebr_src}/Examples/Cxx
+    -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/example-cxx -DPREFIX=${ebr_prefix}
+    -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildAndRunExample.cmake")
+set_tests_properties(ebr.packaging.example.cxx PROPERTIES
+  FIXTURES_REQUIRED ebr_installed TIMEOUT 600 PASS_REGULAR_EXPRESSION "remesh_sphere: ok")
+
+# (d) Examples/Python/remesh_report.py writes the Figure-1-like report
+set(ebr_report "${CMAKE_CURRENT_BINARY_DIR}/remesh_report.png")
+add_test(NAME ebr.packaging.example.remesh_report
+  COMMAND "${CMAKE_COMMAND}" -DOUTPUT=${ebr_report} -DMIN_BYTES=20000
+    "-DCOMMAND=${Python3_EXECUTABLE};${ebr_src}/Examples/Python/remesh_report.py;-o;${ebr_report}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckPNG.cmake")
+set_tests_properties(ebr.packaging.example.remesh_report PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_build_site};MPLBACKEND=Agg" TIMEOUT 300)
