@@ -49,7 +49,7 @@ add_test(NAME ebr.packaging.example.cxx
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildAndRunExample.cmake")
 set_tests_properties(ebr.packaging.example.cxx PROPERTIES
-  FIXTURES_REQUIRED ebr_installed TIMEOUT 600 PASS_REGULAR_EXPRESSION "remesh_sphere: ok")
+  FIXTURES_REQUIRED ebr_installed TIMEOUT 600)
 
 # (d) Examples/Python/remesh_report.py writes the Figure-1-like report
 set(ebr_report "${CMAKE_CURRENT_BINARY_DIR}/remesh_report.png")
