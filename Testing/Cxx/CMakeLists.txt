@@ -1,1 +1,35 @@
+# ---- core unit tests (no VTK): the same sources the module compiles, linked on their own ----------
+add_library(ebr_core_for_tests STATIC
+  ${PROJECT_SOURCE_DIR}/Filters/Core/ebrMesh.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/Core/ebrRemesher.cxx)
+target_include_directories(ebr_core_for_tests PUBLIC ${PROJECT_SOURCE_DIR}/Filters/Core)
+target_link_libraries(ebr_core_for_tests PUBLIC Eigen3::Eigen)
 
+foreach(t TestCoreMesh TestCoreRemesh)
+  add_executable(${t} ${t}.cxx)
+  target_link_libraries(${t} PRIVATE ebr_core_for_tests)
+  add_test(NAME core.${t} COMMAND ${t})
+  set_tests_properties(core.${t} PROPERTIES LABELS "core" TIMEOUT 600)
+endforeach()
+
+# ---- filter tests (VTK), on the meshes shipped in Testing/Data -----------------------------------
+set(ebr_data "${PROJECT_SOURCE_DIR}/Testing/Data")
+add_executable(TestErrorBoundedRemesh TestErrorBoundedRemesh.cxx)
+target_link_libraries(TestErrorBoundedRemesh PRIVATE ErrorBoundedRemesh::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersVerdict VTK::FiltersSources
+  VTK::IOXML VTK::IOPLY)
+foreach(m sphere_uv.vtp hemisphere.vtp genus2.vtp cylinder_cad.vtp spot.ply)
+  add_test(NAME filter.guarantees.${m} COMMAND TestErrorBoundedRemesh guarantees "${ebr_data}/${m}")
+  set_tests_properties(filter.guarantees.${m} PROPERTIES LABELS "filter" TIMEOUT 900)
+endforeach()
+add_test(NAME filter.guarantees.spot.theta35 COMMAND TestErrorBoundedRemesh guarantees "${ebr_data}/spot.ply" 35)
+add_test(NAME filter.deterministic COMMAND TestErrorBoundedRemesh deterministic "${ebr_data}/genus2.vtp")
+add_test(NAME filter.badinput COMMAND TestErrorBoundedRemesh badinput "${ebr_data}")
+set_tests_properties(filter.guarantees.spot.theta35 filter.deterministic filter.badinput
+  PROPERTIES LABELS "filter" TIMEOUT 900)
+
+# ---- the command-line tool ------------------------------------------------------------------------
+add_test(NAME cli.ebremesh COMMAND ${CMAKE_COMMAND}
+  -DEBREMESH=$<TARGET_FILE:ebremesh> -DDATA=${ebr_data} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/TestEbremesh.cmake)
+set_tests_properties(cli.ebremesh PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of the remesher core (no VTK), with brute-force closest points. The guarantees are checked by
+// code of this file that shares nothing with the remesher's bookkeeping: its own point-triangle
+// distance (by projection and edge clamping) and dense barycentric sampling of both meshes.
+#include "TestHarness.h"
+#include "TestMeshes.h"
+
+#include "ebrMesh.h"
+#include "ebrRemesher.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace testmeshes;
+
+namespace
+{
+// Independent point-triangle distance: projection onto the plane if inside, else the nearest of the
+// three edges (each by clamped projection).
+double segDist(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  Vec3 d = b - a;
+  double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+double triDist(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  Vec3 n = (b - a).cross(c - a);
+  double nn = n.squaredNorm();
+  if (nn > 1e-30)
+  {
+    Vec3 q = p - ((p - a).dot(n) / nn) * n;
+    // inside test with signed areas
+    double s0 = (b - a).cross(q - a).dot(n), s1 = (c - b).cross(q - b).dot(n),
+           s2 = (a - c).cross(q - c).dot(n);
+    if (s0 >= 0 && s1 >= 0 && s2 >= 0)
+      return (p - q).norm();
+  }
+  return std::min({ segDist(p, a, b), segDist(p, b, c), segDist(p, c, a) });
+}
+
+double distToMesh(const Vec3& p, const std::vector<Vec3>& P, const Tris& T)
+{
+  double d = 1e300;
+  for (const auto& t : T)
+    d = std::min(d, triDist(p, P[t[0]], P[t[1]], P[t[2]]));
+  return d;
+}
+
+// max over dense samples of A of the distance to B
+double sampledOneSided(const std::vector<Vec3>& PA, const Tris& TA, const std::vector<Vec3>& PB,
+  const Tris& TB, int n)
+{
+  double worst = 0;
+  for (const auto& t : TA)
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j)
+      {
+        double u = double(i) / n, v = double(j) / n;
+        Vec3 x = (1 - u - v) * PA[t[0]] + u * PA[t[1]] + v * PA[t[2]];
+        worst = std::max(worst, distToMesh(x, PB, TB));
+      }
+  return worst;
+}
+
+double angleDeg(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  Vec3 u = (b - a).normalized(), v = (c - a).normalized();
+  return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
+double minAngleOf(const std::vector<Vec3>& P, const Tris& T)
+{
+  double m = 180;
+  for (const auto& t : T)
+    m = std::min({ m, angleDeg(P[t[0]], P[t[1]], P[t[2]]), angleDeg(P[t[1]], P[t[2]], P[t[0]]),
+      angleDeg(P[t[2]], P[t[0]], P[t[1]]) });
+  return m;
+}
+
+double diagonal(const std::vector<Vec3>& P)
+{
+  Vec3 lo = P[0], hi = P[0];
+  for (const auto& p : P)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+struct Checked
+{
+  ebr::Result R;
+  double delta;
+};
+
+// Runs the core and checks every guarantee independently; returns the result.
+Checked runAndCheck(const Soup& in, double theta, double rel, bool expectAngle, int samples = 6)
+{
+  ebr::BruteForceQuery q(in.P, in.T);
+  ebr::Options opt;
+  opt.minAngle = theta;
+  opt.maxError = rel * diagonal(in.P);
+  Checked c{ ebr::remesh(in.P, in.T, q, opt), opt.maxError };
+  const auto& r = c.R;
+  CHECK_MSG(r.ok, r.message);
+  if (!r.ok)
+    return c;
+  // output is a valid 2-manifold with the input's topology
+  ebr::Mesh a, b;
+  auto ra = a.fromTriangles(in.P, in.T);
+  auto rb = b.fromTriangles(r.points, r.triangles);
+  CHECK_MSG(rb.ok, rb.message);
+  CHECK(b.validate().empty());
+  CHECK(eulerCharacteristic(a) == eulerCharacteristic(b));
+  CHECK(boundaryLoops(a) == boundaryLoops(b));
+  CHECK((ra.seamEdges > 0) == (rb.seamEdges > 0)); // orientability kept
+  CHECK(rb.reorientedFaces == 0 || ra.reorientedFaces > 0);
+  // angles, measured here
+  const double achieved = minAngleOf(r.points, r.triangles);
+  CHECK(std::abs(achieved - r.stats.outputMinAngle) < 1e-6);
+  if (expectAngle)
+  {
+    CHECK(r.stats.reachedMinAngle);
+    CHECK_MSG(achieved >= theta - 1e-9, std::to_string(achieved));
+  }
+  // two-sided Hausdorff by dense sampling, both directions, against the bound
+  const double d1 = sampledOneSided(r.points, r.triangles, in.P, in.T, samples);
+  const double d2 = sampledOneSided(in.P, in.T, r.points, r.triangles, samples);
+  CHECK_MSG(d1 <= c.delta * (1 + 1e-9), std::to_string(d1 / c.delta));
+  CHECK_MSG(d2 <= c.delta * (1 + 1e-9), std::to_string(d2 / c.delta));
+  // the certified value is an upper bound of what sampling sees, and within the bound
+  CHECK(r.stats.maxError <= c.delta * (1 + 1e-12));
+  CHECK(r.stats.maxError >= std::max(d1, d2) * (1 - 1e-9));
+  // per-face arrays
+  CHECK(r.faceMinAngle.size() == r.triangles.size() && r.faceError.size() == r.triangles.size());
+  for (double e : r.faceError)
+    CHECK(e <= c.delta * (1 + 1e-12));
+  return c;
+}
+} // namespace
+
+TEST_CASE(SphereWithPoleNeedles)
+{
+  Soup s = uvSphere(32, 9);
+  CHECK(minAngleOf(s.P, s.T) < 15);
+  auto c = runAndCheck(s, 30, 0.01, true);
+  CHECK(c.R.stats.inputMinAngle < 15);
+}
+
+TEST_CASE(OpenHemisphereKeepsItsBoundary)
+{
+  Soup s = uvSphere(16, 10, false);
+  runAndCheck(s, 30, 0.01, true);
+}
+
+TEST_CASE(HigherAngleOnIcosphere)
+{
+  Soup s = icosphere(2);
+  // perturb deterministically so the mesh has bad angles
+  for (size_t i = 0; i < s.P.size(); ++i)
+    s.P[i] *= 1.0 + 0.01 * std::sin(17.0 * i);
+  for (size_t i = 0; i < s.P.size(); i += 7)
+    s.P[i] += 0.08 * Vec3(std::cos(3.0 * i), std::sin(5.0 * i), std::cos(7.0 * i));
+  runAndCheck(s, 35, 0.02, false);
+}
+
+TEST_CASE(NonOrientableMoebius)
+{
+  Soup s = moebius(24);
+  auto c = runAndCheck(s, 30, 0.01, false);
+  CHECK(c.R.stats.seamEdges > 0);
+}
+
+TEST_CASE(Deterministic)
+{
+  Soup s = uvSphere(14, 8);
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0.01 * diagonal(s.P);
+  auto a = ebr::remesh(s.P, s.T, q, opt);
+  auto b = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(a.ok && b.ok);
+  CHECK(a.points.size() == b.points.size() && a.triangles == b.triangles);
+  bool same = a.points.size() == b.points.size();
+  for (size_t i = 0; same && i < a.points.size(); ++i)
+    same = a.points[i] == b.points[i];
+  CHECK(same);
+}
+
+TEST_CASE(PerfectMeshIsLeftAlone)
+{
+  // every angle of a regular octahedron is 60 degrees: nothing to do without simplification
+  Soup s = octahedron();
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0.01;
+  opt.initialSimplification = false;
+  auto r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(r.ok);
+  CHECK(r.points.size() == s.P.size());
+  bool same = r.triangles.size() == s.T.size();
+  for (size_t i = 0; same && i < r.points.size(); ++i)
+    same = r.points[i] == s.P[i];
+  for (size_t i = 0; same && i < s.T.size(); ++i)
+    same = r.triangles[i] == s.T[i];
+  CHECK(same);
+  CHECK(r.stats.collapses + r.stats.splits + r.stats.flips + r.stats.relocations == 0);
+}
+
+TEST_CASE(InvalidOptionsAndEmptyInput)
+{
+  Soup s = octahedron();
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0; // no bound
+  auto r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(!r.ok && !r.message.empty());
+  opt.maxError = 0.01;
+  opt.minAngle = 75;
+  r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(!r.ok && r.message.find("minimal angle") != std::string::npos);
+  opt.minAngle = 30;
+  Tris bad = { { 0, 1, 99 } };
+  r = ebr::remesh(s.P, bad, q, opt);
+  CHECK(!r.ok);
+  std::vector<Vec3> none;
+  Tris empty;
+  ebr::BruteForceQuery q0(none, empty);
+  r = ebr::remesh(none, empty, q0, opt);
+  CHECK(r.ok && r.points.empty() && r.triangles.empty());
+}
+
+TEST_CASE(AbortLeavesAValidMesh)
+{
+  Soup s = uvSphere(20, 12);
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0.01 * diagonal(s.P);
+  int calls = 0;
+  opt.progress = [&](double f) {
+    CHECK(f >= 0 && f <= 1);
+    return ++calls < 2;
+  };
+  auto r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(r.ok);
+  CHECK(r.stats.aborted);
+  ebr::Mesh m;
+  auto rep = m.fromTriangles(r.points, r.triangles);
+  CHECK(rep.ok && m.validate().empty());
+  CHECK(eulerCharacteristic(m) == 2);
+}
+
+TEST_CASE(VertexCapStopsSplits)
+{
+  Soup s = uvSphere(16, 9);
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0.001 * diagonal(s.P);
+  opt.initialSimplification = false;
+  opt.maxVertices = static_cast<int>(s.P.size()) + 5;
+  auto r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(r.ok);
+  CHECK(static_cast<int>(r.points.size()) <= opt.maxVertices);
+  CHECK(r.stats.maxError <= opt.maxError * (1 + 1e-12));
+}
+
+int main(int argc, char* argv[])
+{
+  return testing_ebr::runAll(argc, argv);
+}
