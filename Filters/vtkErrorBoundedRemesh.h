@@ -14,7 +14,7 @@
  *
  * The bound is certified, not sampled: the distance to a triangle is convex, so over a triangle its
  * maximum is reached at a corner; both directions of the Hausdorff distance are bounded that way with
- * 1-to-4 refinement where needed, against a vtkStaticCellLocator built once on the input. An operator
+ * longest-edge refinement where needed, against a vtkStaticCellLocator built once on the input. An operator
  * whose result cannot be certified within the bound is not applied.
  *
  * Input: vtkPolyData. Triangles are used as they are; quads, polygons and triangle strips are
@@ -142,11 +142,11 @@ public:
 
   ///@{
   /**
-   * Expert: deepest 1-to-4 refinement used to certify one triangle against the bound (at most 4096
-   * pieces per triangle whatever the depth). Deeper accepts more operators near the bound but costs
-   * more. Default 10, range [0, 16].
+   * Expert: deepest longest-edge bisection used to certify one triangle against the bound (at most
+   * 2048 bisections per triangle whatever the depth). Deeper accepts more operators near the bound
+   * but costs more. Default 24, range [0, 40].
    */
-  vtkSetClampMacro(CertificationDepth, int, 0, 16);
+  vtkSetClampMacro(CertificationDepth, int, 0, 40);
   vtkGetMacro(CertificationDepth, int);
   ///@}
 
@@ -177,7 +177,7 @@ protected:
   bool FinalRelocation = true;
   int MaximumNumberOfVertices = 0;
   vtkIdType MaximumNumberOfIterations = 0;
-  int CertificationDepth = 10;
+  int CertificationDepth = 24;
 
   double AchievedMinimumAngle = 0.0;
   double AchievedMaximumError = 0.0;

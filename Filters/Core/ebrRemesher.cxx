@@ -61,10 +61,10 @@ namespace
 {
 constexpr int NewVertex = -2; // vertex id of the vertex a split proposes
 constexpr double Inf = std::numeric_limits<double>::infinity();
-// Most pieces one triangle's certificate may refine into. Refinement concentrates where the bound is
-// tight (along a fold or a split line, O(2^depth) pieces), so a deep limit stays cheap; a triangle that
-// needs more is not certified, which only costs a rejected operator.
-constexpr int PieceBudget = 4096;
+// Most bisections one triangle's certificate may use. Refinement concentrates where the bound is tight
+// (along a fold or a split line), so a deep limit stays cheap; a triangle that needs more is not
+// certified, which only costs a rejected operator.
+constexpr int PieceBudget = 2048;
 
 struct NewTri
 {
@@ -174,11 +174,13 @@ private:
   void extract();
 
   // ---- operators (query + act)
-  bool tryCollapse(int h, double alpha, bool simplifying);
+  /// Returns the surviving vertex, or Invalid when no collapse of h's edge is possible.
+  int tryCollapse(int h, double alpha, bool simplifying);
   bool tryFlip(int e, double oldMinMargin);
   bool tryRelocate(int v, const Vec3& target, double requiredMin);
   bool relocateForQuality(int v, double margin);
   bool optimizeVertex(int v, double floorAngle);
+  Vec3 fidelityTarget(const Proposal& p) const;
   bool splitLongestSide(int f, double alpha);
   void flipAround(int v);
 
@@ -296,6 +298,8 @@ private:
   bool Aborted = false;
   mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0;
+  // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
+  // iteration of the angle pass and every failed split.
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
   double ProgressLo = 0, ProgressHi = 1;
   long long ProgressTick = 0;
@@ -544,7 +548,7 @@ Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
 
 // Remesh-to-input: over a piece (a sub-triangle), max d(x, M_I) <= min_T max_i d(q_i, T) (the distance
 // to one input triangle T is convex) and <= max_i d(q_i, M_I) + longest_edge / sqrt(3) (1-Lipschitz).
-// Refinement is best first: the piece with the largest upper bound is split 1-to-4 next, so the
+// Refinement is best first: the piece with the largest upper bound is split longest-edge next, so the
 // maximum of the frontier's upper bounds is a valid bound at every moment. It stops when that maximum
 // is within `limit` and within `tol` of the largest distance seen (a true lower bound), when a corner
 // is farther than `limit` (a proven violation), or when depth or budget run out.
@@ -560,7 +564,9 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
     pc.Upper = upper;
     return;
   }
-  int cand[12];
+  // candidates: the input faces closest to the corners (their edge neighbours were measured to cost
+  // more than the refinement they save)
+  int cand[3];
   int nc = 0;
   auto add = [&](int f) {
     if (f == Invalid)
@@ -572,10 +578,7 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
   };
   for (int j = 0; j < 3; ++j)
     add(pc.I[j].F);
-  for (int j = 0; j < 3 && nc < 12; ++j)
-    if (pc.I[j].F != Invalid)
-      for (int k = 0; k < 3 && nc < 12; ++k)
-        add(InAdj[pc.I[j].F][k]);
+
   for (int i = 0; i < nc; ++i)
   {
     // a triangle can bound the piece only if every corner can be within `upper` of it
@@ -610,6 +613,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
   root.Depth = 0;
   evalRemeshPiece(root, limit, tol);
   ++RCalls;
+
   double lower = root.Lower;
   heap.push_back(root);
   int budget = PieceBudget;
@@ -631,27 +635,42 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     std::pop_heap(heap.begin(), heap.end(), less);
     RPiece pc = heap.back();
     heap.pop_back();
-    budget -= 4;
+    budget -= 1;
     RSplits += 1;
-    const Vec3* q = pc.Q;
-    const Vec3 m01 = 0.5 * (q[0] + q[1]), m12 = 0.5 * (q[1] + q[2]), m20 = 0.5 * (q[2] + q[0]);
-    const VInfo i01 = queryNear(m01, pc.I[0].F, pc.I[1].F), i12 = queryNear(m12, pc.I[1].F, pc.I[2].F),
-                i20 = queryNear(m20, pc.I[2].F, pc.I[0].F);
-    const Vec3 cq[4][3] = { { q[0], m01, m20 }, { m01, q[1], m12 }, { m20, m12, q[2] }, { m01, m12, m20 } };
-    const VInfo ci[4][3] = { { pc.I[0], i01, i20 }, { i01, pc.I[1], i12 }, { i20, i12, pc.I[2] },
-      { i01, i12, i20 } };
-    for (int k = 0; k < 4; ++k)
+    // longest-edge bisection: slivers become well-shaped pieces instead of smaller slivers
+    int e = 0;
+    double best = -1;
+    for (int k = 0; k < 3; ++k)
     {
-      RPiece ch;
-      for (int j = 0; j < 3; ++j)
+      double l = (pc.Q[(k + 1) % 3] - pc.Q[k]).squaredNorm();
+      if (l > best)
       {
-        ch.Q[j] = cq[k][j];
-        ch.I[j] = ci[k][j];
+        best = l;
+        e = k;
       }
-      ch.Depth = pc.Depth + 1;
-      evalRemeshPiece(ch, limit, tol);
-      lower = std::max(lower, ch.Lower);
-      heap.push_back(ch);
+    }
+    const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
+    const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
+    const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F);
+    RPiece ch[2];
+    ch[0].Q[0] = pc.Q[i0];
+    ch[0].I[0] = pc.I[i0];
+    ch[0].Q[1] = m;
+    ch[0].I[1] = im;
+    ch[0].Q[2] = pc.Q[i2];
+    ch[0].I[2] = pc.I[i2];
+    ch[1].Q[0] = m;
+    ch[1].I[0] = im;
+    ch[1].Q[1] = pc.Q[i1];
+    ch[1].I[1] = pc.I[i1];
+    ch[1].Q[2] = pc.Q[i2];
+    ch[1].I[2] = pc.I[i2];
+    for (auto& c : ch)
+    {
+      c.Depth = pc.Depth + 1;
+      evalRemeshPiece(c, limit, tol);
+      lower = std::max(lower, c.Lower);
+      heap.push_back(c);
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
@@ -750,11 +769,22 @@ double Remesher::boundInputTriangle(
     std::pop_heap(heap.begin(), heap.end(), less);
     IPiece pc = heap.back();
     heap.pop_back();
-    budget -= 4;
-    const Vec3 q0 = rowPos(pc.P[0]), q1 = rowPos(pc.P[1]), q2 = rowPos(pc.P[2]);
-    const int m01 = addRow(0.5 * (q0 + q1)), m12 = addRow(0.5 * (q1 + q2)), m20 = addRow(0.5 * (q2 + q0));
-    const int kids[4][3] = { { pc.P[0], m01, m20 }, { m01, pc.P[1], m12 }, { m20, m12, pc.P[2] },
-      { m01, m12, m20 } };
+    budget -= 1;
+    int e = 0;
+    double best = -1;
+    Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
+    for (int k = 0; k < 3; ++k)
+    {
+      double l = (q[(k + 1) % 3] - q[k]).squaredNorm();
+      if (l > best)
+      {
+        best = l;
+        e = k;
+      }
+    }
+    const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
+    const int m = addRow(0.5 * (q[i0] + q[i1]));
+    const int kids[2][3] = { { pc.P[i0], m, pc.P[i2] }, { m, pc.P[i1], pc.P[i2] } };
     for (const auto& k : kids)
     {
       IPiece ch;
@@ -1060,7 +1090,7 @@ void Remesher::proposeSplit(int e, const Vec3& at, Proposal& p) const
 // Edge collapse (trigger: topology, geometry, fidelity, quality). Tries the midpoint and both end
 // points, in both directions where topology allows. `alpha` is the popped angle in the angle pass
 // (quality: the new patch must beat it); in simplification the guard angle applies instead.
-bool Remesher::tryCollapse(int h, double alpha, bool simplifying)
+int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 {
   const int va = M.from(h), vb = M.to(h);
   struct Try
@@ -1069,6 +1099,7 @@ bool Remesher::tryCollapse(int h, double alpha, bool simplifying)
     Vec3 P;
   };
   Try tries[6];
+  bool free[6]; // the survivor may move off the tried position (not locked, not a boundary pin)
   int n = 0;
   const bool ba = M.isBoundaryVertex(va), bb = M.isBoundaryVertex(vb);
   const Vec3 pa = M.position(va), pb = M.position(vb), mid = 0.5 * (pa + pb);
@@ -1081,59 +1112,76 @@ bool Remesher::tryCollapse(int h, double alpha, bool simplifying)
     const Vec3 pk = M.position(keep), pr = M.position(rm);
     const bool brm = rm == va ? ba : bb, bkeep = keep == va ? ba : bb;
     // both directions lead to the same mesh for the same position: try each position once
-    auto add = [&](const Vec3& at) {
+    auto add = [&](const Vec3& at, bool movable) {
       for (int i = 0; i < n; ++i)
         if (tries[i].P == at)
           return;
+      free[n] = movable;
       tries[n++] = { hh, at };
     };
     if (M.isLocked(keep) || (bkeep && !brm))
-      add(pk);
+      add(pk, false);
     else if (brm && !bkeep)
-      add(pr);
+      add(pr, false);
     else
     {
-      add(mid);
-      add(pk);
-      add(pr);
+      add(mid, true);
+      add(pk, true);
+      add(pr, true);
     }
   }
   Proposal p;
   Certificate c;
+  // quality constraint of a collapse proposal
+  auto qualityOk = [&](const Proposal& prop, int hh) {
+    double newMin;
+    if (!checkGeometry(prop, newMin))
+      return false;
+    if (simplifying)
+      return newMin >= std::min(Opt.simplificationAngleGuard, oldMinAngle(prop));
+    double need = alpha;
+    const int a = M.from(hh), b = M.to(hh);
+    if (protectedBySplit(a) || protectedBySplit(b))
+      return false;
+    if (a < static_cast<int>(SplitFloor.size()))
+      need = std::max(need, SplitFloor[a]);
+    if (b < static_cast<int>(SplitFloor.size()))
+      need = std::max(need, SplitFloor[b]);
+    return newMin > need + 1e-3;
+  };
   for (int i = 0; i < n; ++i)
   {
-    proposeCollapse(tries[i].H, tries[i].P, p);
-    double newMin;
-    if (!checkGeometry(p, newMin))
+    const int hh = tries[i].H, keep = M.to(hh);
+    proposeCollapse(hh, tries[i].P, p);
+    if (!qualityOk(p, hh))
       continue;
-    if (simplifying)
+    // After a collapse the surviving vertex is optimised for fidelity (least squares); the optimised
+    // position is proposed first, so a success costs one certificate, not two.
+    Vec3 at = tries[i].P;
+    bool ok = false;
+    if (free[i])
     {
-      const double floor = std::min(Opt.simplificationAngleGuard, oldMinAngle(p));
-      if (newMin < floor)
-        continue;
+      const Vec3 opt = fidelityTarget(p);
+      if ((opt - at).norm() >= 1e-3 * Delta)
+      {
+        Proposal po;
+        proposeCollapse(hh, opt, po);
+        if (qualityOk(po, hh) && certify(po, c))
+        {
+          p = po;
+          at = opt;
+          ok = true;
+        }
+      }
     }
-    else
-    {
-      double need = alpha;
-      const int a = M.from(tries[i].H), b = M.to(tries[i].H);
-      if (protectedBySplit(a) || protectedBySplit(b))
-        continue;
-      if (a < static_cast<int>(SplitFloor.size()))
-        need = std::max(need, SplitFloor[a]);
-      if (b < static_cast<int>(SplitFloor.size()))
-        need = std::max(need, SplitFloor[b]);
-      if (!(newMin > need + 1e-3))
-        continue;
-    }
-    if (!certify(p, c))
+    if (!ok && !certify(p, c))
       continue;
-    const int keep = M.to(tries[i].H);
-    M.collapse(tries[i].H);
-    M.setPosition(keep, tries[i].P);
+    M.collapse(hh);
+    M.setPosition(keep, at);
     commit(p, c, {});
-    return true;
+    return keep;
   }
-  return false;
+  return Invalid;
 }
 
 bool Remesher::tryFlip(int e, double margin)
@@ -1223,42 +1271,51 @@ bool Remesher::relocateForQuality(int v, double margin)
 // Fidelity optimisation of one vertex (authors' least squares): sample pairs on its faces give
 // linear equations in the vertex through its barycentric weight; a Gauss-Newton step, blended 0.9,
 // twice. Applied only if all constraints hold; quality: no angle below min(floorAngle, current).
-bool Remesher::optimizeVertex(int v, double floorAngle)
+Vec3 Remesher::fidelityTarget(const Proposal& p) const
 {
-  if (M.isLocked(v) || M.isIsolated(v))
-    return false;
-  M.vertexFaces(v, TmpFaces);
-  std::vector<int> faces = TmpFaces;
-  double oldMin = 180;
-  for (int f : faces)
-    oldMin = std::min(oldMin, faceMinAngle(f));
-  Vec3 x = M.position(v);
-  const Vec3 x0 = x;
+  const int v = p.Moved;
+  Vec3 x = p.MovedPos;
+  const int hint = VI[v].F;
   for (int it = 0; it < 2; ++it)
   {
     Vec3 num = Vec3::Zero();
     double den = 0;
     auto sample = [&](const Vec3& s, double w) {
-      Vec3 y = projectToInput(s, VI[v].F);
+      Vec3 y = projectToInput(s, hint);
       num += w * (y - s);
       den += w * w;
     };
     sample(x, 1.0);
-    for (int f : faces)
+    for (const auto& t : p.Tris)
     {
-      auto fv = M.faceVertices(f);
       Vec3 o = Vec3::Zero();
+      int own = 0;
       for (int k = 0; k < 3; ++k)
-        if (fv[k] != v)
-          o += M.position(fv[k]);
+        if (t.V[k] != v)
+          o += pos(p, t.V[k]);
+        else
+          ++own;
+      if (own != 1)
+        continue;
       sample((x + o) / 3.0, 1.0 / 3.0);
       sample((4.0 * x + o) / 6.0, 2.0 / 3.0);
     }
     if (den <= 0)
-      return false;
+      return p.MovedPos;
     x += 0.9 * num / den;
   }
-  if ((x - x0).norm() < 1e-3 * Delta)
+  return x;
+}
+
+bool Remesher::optimizeVertex(int v, double floorAngle)
+{
+  if (M.isLocked(v) || M.isIsolated(v))
+    return false;
+  Proposal p;
+  proposeRelocation(v, M.position(v), p);
+  const double oldMin = oldMinAngle(p);
+  const Vec3 x = fidelityTarget(p);
+  if ((x - M.position(v)).norm() < 1e-3 * Delta)
     return false;
   return tryRelocate(v, x, std::min(floorAngle, oldMin));
 }
@@ -1311,14 +1368,14 @@ bool Remesher::splitLongestSide(int f, double alpha)
   double newMin;
   if (!checkGeometry(p, newMin))
   {
-    if (Trace)
+    if (Trace > 1)
       std::fprintf(stderr, "  split of edge %d: geometry fails\n", e);
     return false;
   }
   Certificate c;
   if (!certify(p, c))
   {
-    if (Trace)
+    if (Trace > 1)
       std::fprintf(stderr, "  split of edge %d: certificate fails (%zu tris, %zu affected)\n", e,
         c.TriBound.size(), c.Affected.size());
     return false;
@@ -1426,15 +1483,10 @@ void Remesher::simplify()
       return;
     if (M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id])
       continue;
-    const int h = 2 * en.Id;
-    if (!tryCollapse(h, 0, true))
+    const int keep = tryCollapse(2 * en.Id, 0, true);
+    if (keep == Invalid)
       continue;
     ++S.simplifyCollapses;
-    // the survivor is the endpoint that is still alive
-    int keep = M.isDeletedVertex(M.to(h)) ? M.from(h) : M.to(h);
-    if (M.isDeletedVertex(keep))
-      continue;
-    optimizeVertex(keep, Opt.simplificationAngleGuard);
     pushEdgesAround(keep);
   }
 }
@@ -1486,11 +1538,9 @@ void Remesher::anglePass()
     const auto fv = M.faceVertices(f);
     bool done = false;
     int touched[3] = { Invalid, Invalid, Invalid };
-    if (tryCollapse(hmin, alpha, false))
+    if (const int keep = tryCollapse(hmin, alpha, false); keep != Invalid)
     {
       ++S.collapses;
-      int keep = M.isDeletedVertex(M.to(hmin)) ? M.from(hmin) : M.to(hmin);
-      optimizeVertex(keep, Theta);
       touched[0] = keep;
       done = true;
     }
@@ -1702,7 +1752,7 @@ bool Remesher::run()
     Res.message = "the minimal angle must lie in [0, 60) degrees";
     return false;
   }
-  Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 16);
+  Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 40);
   if (!setUp())
     return false;
   auto lap = [&](const char* what) {
@@ -1712,7 +1762,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
-    std::fprintf(stderr, "   r2i bounds %lld, splits %lld viol %lld exhaust %lld\n", RCalls, RSplits, RViol, RExhaust);
+    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
     last = now;
   };
   lap("setup");

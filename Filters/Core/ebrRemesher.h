@@ -25,7 +25,7 @@
  * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
  * way (remesh face against input faces near it, input face against remesh faces near it), refined by
- * 1-to-4 subdivision where the bound is too loose, and combined with the Lipschitz bound
+ * longest-edge bisection where the bound is too loose, and combined with the Lipschitz bound
  * d(x) <= d(p_i) + longest_edge / sqrt(3). An operator is applied only if every triangle it creates
  * and every input triangle whose certificate it invalidates is certified within delta. Certificates of
  * input faces remember their "witness" remesh faces; an operator re-examines exactly the input faces
@@ -101,9 +101,9 @@ struct Options
   int maxVertices = 0;
   /// Cap on applied operators plus failed attempts of phase 3; 0 means 200 * (input faces) + 10000.
   long long maxOperations = 0;
-  /// Deepest 1-to-4 refinement when certifying one triangle (pieces are also capped at 4096 per
-  /// triangle). Default 10. Range [0, 16].
-  int certifyDepth = 10;
+  /// Deepest longest-edge bisection when certifying one triangle (at most 2048 bisections per
+  /// triangle whatever the depth). Default 24. Range [0, 40].
+  int certifyDepth = 24;
   /// Called now and then with a fraction in [0, 1]; return false to abort (the mesh stays valid).
   std::function<bool(double)> progress;
 };

@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Benchmark of ebremesh: prints a Markdown table (input, parameters, #V in and out, achieved minimum
+angle, measured error, time, peak memory).
+
+  Benchmarks/benchmark.py --ebremesh build/bin/ebremesh [--meshes DIR] [--meshmetrics PATH]
+                          [--set quick|issue|full] [--out DIR]
+
+Times are wall-clock seconds of the whole ebremesh process (read, remesh, write); peak memory is the
+process's maximum resident set size (os.wait4). "error" is the filter's own certified two-sided bound;
+with --meshmetrics (the independent CGAL-based checker) its certified upper bound and verdict are added.
+Not part of the test suite: timings belong in a table, not in assertions.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+SETS = {
+    # (mesh file, theta, delta in % of the bounding-box diagonal)
+    "quick": [("m07_elephant.ply", 30, 0.2), ("m01_bunny.ply", 30, 0.2)],
+    "issue": [(m, t, 0.2) for t in (30, 35, 40) for m in (
+        "m05_fandisk.ply", "m07_elephant.ply", "m09_max_planck_10k.ply", "m10_lion_head.ply",
+        "m13_mask.ply", "m14_eight.ply", "m16_fertility.ply", "m17_torus_knot.ply", "m28_homer.ply",
+        "m31_spot.ply", "m01_bunny.ply", "m03_armadillo.ply")]
+    + [("m28_homer.ply", 35, 0.15), ("m28_homer.ply", 40, 0.15)],
+}
+
+
+def run_measured(cmd, timeout):
+    """Runs cmd, returns (rc, seconds, peak RSS in MiB, stdout, stderr)."""
+    t0 = time.monotonic()
+    out_r, out_w = os.pipe()
+    err_r, err_w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        os.dup2(out_w, 1)
+        os.dup2(err_w, 2)
+        os.close(out_r)
+        os.close(err_r)
+        os.execvp(cmd[0], cmd)
+    os.close(out_w)
+    os.close(err_w)
+    chunks = {out_r: [], err_r: []}
+    import selectors
+    sel = selectors.DefaultSelector()
+    sel.register(out_r, selectors.EVENT_READ)
+    sel.register(err_r, selectors.EVENT_READ)
+    open_fds = 2
+    deadline = t0 + timeout
+    while open_fds:
+        for key, _ in sel.select(timeout=max(0.1, deadline - time.monotonic())):
+            data = os.read(key.fd, 65536)
+            if not data:
+                sel.unregister(key.fd)
+                os.close(key.fd)
+                open_fds -= 1
+            else:
+                chunks[key.fd].append(data)
+        if time.monotonic() > deadline:
+            os.kill(pid, 9)
+    _, status, usage = os.wait4(pid, 0)
+    secs = time.monotonic() - t0
+    rc = os.waitstatus_to_exitcode(status)
+    return rc, secs, usage.ru_maxrss / 1024.0, b"".join(chunks[out_r]).decode(), b"".join(chunks[err_r]).decode()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ebremesh", default="build/bin/ebremesh")
+    here = os.path.dirname(os.path.abspath(__file__))
+    default_meshes = os.path.normpath(os.path.join(here, "..", "..", "shared", "meshes"))
+    ap.add_argument("--meshes", default=default_meshes)
+    ap.add_argument("--meshmetrics", default="")
+    ap.add_argument("--set", default="quick", choices=sorted(SETS))
+    ap.add_argument("--out", default="benchmark-out")
+    ap.add_argument("--timeout", type=float, default=1800)
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    rows = []
+    header = ("| input | theta | delta %bb | #V in | #V out | #F out | min angle | reached | error %bb (own) "
+              + ("| error %bb (meshmetrics) | verdict " if args.meshmetrics else "")
+              + "| time s | peak MiB |")
+    print(header)
+    print("|" + "---|" * (header.count("|") - 1))
+    sys.stdout.flush()
+    for mesh, theta, delta in SETS[args.set]:
+        src = os.path.join(args.meshes, mesh)
+        if not os.path.exists(src):
+            print(f"| {mesh} | {theta} | {delta} | missing | | | | | |")
+            continue
+        stem = f"{os.path.splitext(mesh)[0]}_t{theta}_d{delta}"
+        dst = os.path.join(args.out, stem + ".ply")
+        stats = os.path.join(args.out, stem + ".json")
+        rc, secs, rss, out, err = run_measured(
+            [args.ebremesh, src, dst, "--min-angle", str(theta), "--max-error", str(delta),
+             "--stats", stats, "--quiet"], args.timeout)
+        if rc != 0:
+            print(f"| {mesh} | {theta} | {delta} | failed rc={rc} {err.strip()[:80]} |")
+            continue
+        s = json.load(open(stats))
+        diag = s["error_bound_abs"] / (delta / 100.0)
+        row = (f"| {mesh} | {theta} | {delta} | {int(s['input_vertices'])} | {int(s['output_vertices'])} "
+               f"| {int(s['output_faces'])} | {s['achieved_min_angle_deg']:.2f} | "
+               f"{'yes' if s['reached_min_angle'] else 'no'} | {100 * s['achieved_max_error_abs'] / diag:.4f} ")
+        if args.meshmetrics:
+            mrc, _, _, mout, _ = run_measured(
+                [args.meshmetrics, "--theta", str(theta), "--delta", str(delta / 100.0), "--hd-error", "1e-5",
+                 "--no-cgal-bounded", "--no-approx", "--compact", src, dst], args.timeout)
+            try:
+                m = json.loads(mout)
+                h = m["hausdorff"]
+                row += f"| {100 * h['summary']['upper_rel']:.4f} | {h['delta_check']['verdict']} "
+            except Exception:  # noqa: BLE001 - a checker failure is reported in the table
+                row += f"| checker failed rc={mrc} | |"
+        row += f"| {secs:.2f} | {rss:.0f} |"
+        print(row)
+        sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
