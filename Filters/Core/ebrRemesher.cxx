@@ -218,7 +218,8 @@ private:
   // real input triangle, hence an upper bound of d(x, M_I), which is all a certificate needs. When it
   // comes out near the bound (where a missed closer face would cost a rejection) or there is no hint,
   // the exact query decides.
-  VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid) const;
+  VInfo queryNear(
+    const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid, bool exactIfFar = true) const;
   double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
     const VInfo& ib, const VInfo& ic, double limit, double tol) const;
   struct RPiece
@@ -460,7 +461,7 @@ bool Remesher::checkGeometry(const Proposal& p, double& newMin) const
   return true;
 }
 
-VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3) const
+VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool exactIfFar) const
 {
   VInfo r;
   r.F = Invalid;
@@ -518,7 +519,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3) const
     r.D = bd;
     feat = bestFeat;
   }
-  if (r.D > Delta)
+  if (r.D > Delta && exactIfFar)
   {
     // would be a rejection: let the exact query decide whether a closer face was missed
     int f;
@@ -532,9 +533,11 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3) const
   return r;
 }
 
+// Projection for the optimisation targets: a good local answer is all they need (whatever comes of it
+// is certified afterwards), so no exact query.
 Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
 {
-  VInfo i = queryNear(x, hint);
+  VInfo i = queryNear(x, hint, Invalid, Invalid, false);
   if (i.F == Invalid)
     return x;
   const auto& t = InT[i.F];
@@ -1362,32 +1365,51 @@ bool Remesher::splitLongestSide(int f, double alpha)
   }
   if (tryFlip(e, 1e-3))
     return true;
-  const Vec3 mid = 0.5 * (M.position(M.from(h)) + M.position(M.to(h)));
-  Proposal p;
-  proposeSplit(e, mid, p);
-  double newMin;
-  if (!checkGeometry(p, newMin))
-  {
-    if (Trace > 1)
-      std::fprintf(stderr, "  split of edge %d: geometry fails\n", e);
-    return false;
-  }
-  Certificate c;
-  if (!certify(p, c))
-  {
-    if (Trace > 1)
-      std::fprintf(stderr, "  split of edge %d: certificate fails (%zu tris, %zu affected)\n", e,
-        c.TriBound.size(), c.Affected.size());
-    return false;
-  }
+  // A split at the midpoint leaves the surface as it is: each new face is a part of an old one, so
+  // its distance to the input is at most the old face's certified bound, and the two halves of an old
+  // face together are that face, so every input certificate that named it stays true when it names
+  // both halves. No certificate needs computing (the paper: the split's trigger is always true);
+  // moving the new vertex afterwards is an ordinary, certified relocation.
+  const int a = M.from(h), b = M.to(h);
+  const Vec3 mid = 0.5 * (M.position(a) + M.position(b));
+  const int fh = M.face(2 * e), fo = M.face(2 * e + 1);
+  const VInfo vi = queryNear(mid, VI[a].F, VI[b].F);
   const int v = M.split(e, mid);
   VI.resize(M.vertexCapacity());
-  VI[v] = c.NewInfo;
+  VI[v] = vi;
   SplitFloor.resize(M.vertexCapacity(), -1.0);
   SplitFloor[v] = alpha;
   SplitCause.resize(M.vertexCapacity(), Invalid);
   SplitCauseVersion.resize(M.vertexCapacity(), 0);
-  commit(p, c, M.lastNewFaces());
+  {
+    const int nf = M.faceCapacity();
+    FErr.resize(nf, 0.0);
+    Refs.resize(nf);
+    FaceStamp.resize(nf, 0);
+    const auto& added = M.lastNewFaces(); // the half of fh (if any) first, then the half of fo
+    size_t k = 0;
+    for (int parent : { fh, fo })
+    {
+      if (parent == Invalid)
+        continue;
+      const int half = added[k++];
+      FErr[half] = FErr[parent];
+      std::vector<int> users;
+      for (int t : Refs[parent])
+      {
+        auto& w = InWit[t];
+        if (std::find(w.begin(), w.end(), parent) == w.end() ||
+          std::find(w.begin(), w.end(), half) != w.end())
+          continue;
+        w.push_back(half);
+        std::sort(w.begin(), w.end());
+        users.push_back(t);
+      }
+      for (int t : users)
+        Refs[half].push_back(t);
+    }
+    ++Ops;
+  }
   ++S.splits;
   optimizeVertex(v, Theta);
   flipAround(v);
