@@ -284,15 +284,18 @@ private:
   // removes it (or merges onto it) must beat that angle, so a collapse cannot simply undo a split
   // and re-create the state the split came from (a collapse/split cycle).
   // It is also protected from collapses as long as the face whose queue entry caused the split
-  // is unchanged (the split was made for that face; undoing it would only re-create the same path).
+  // exists and is still bad (the split was made for that face; undoing it would only re-create the
+  // same propagation path, a split/collapse cycle seen on real meshes).
   std::vector<double> SplitFloor;
-  std::vector<int> SplitCause, SplitCauseVersion;
+  std::vector<int> SplitCause;
+  std::vector<int> Generation; // 0 for input vertices, 1 + the older parent's for split vertices
+  static constexpr int MaxGeneration = 6;
   bool protectedBySplit(int v) const
   {
     if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
       return false;
     const int f = SplitCause[v];
-    return !M.isDeletedFace(f) && M.faceVersion(f) == SplitCauseVersion[v];
+    return !M.isDeletedFace(f) && faceMinAngle(f) < Theta;
   }
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
@@ -856,6 +859,8 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   {
     const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c3 = pos(p, t.V[2]);
     const int ha = info(t.V[0]).F, hb = info(t.V[1]).F, hc = info(t.V[2]).F;
+    // (exact where a local answer would reject: local-only screening was measured to reject enough
+    // good collapses to cost 45% more vertices on the lion head)
     if (queryNear((a + b + c3) / 3.0, ha, hb, hc).D > Delta || queryNear(0.5 * (a + b), ha, hb).D > Delta ||
       queryNear(0.5 * (b + c3), hb, hc).D > Delta || queryNear(0.5 * (c3 + a), hc, ha).D > Delta)
     {
@@ -1363,6 +1368,16 @@ bool Remesher::splitLongestSide(int f, double alpha)
     S.hitVertexCap = true;
     return false;
   }
+  // Refinement depth: a split vertex is one generation younger than the edge it splits. Bisection
+  // alone does not raise angles, so past a few generations more splits only feed a runaway
+  // refinement (seen at 40 degrees); the depth bound makes splits finite wherever they happen.
+  Generation.resize(M.vertexCapacity(), 0);
+  const int gen = 1 + std::max(Generation[M.from(h)], Generation[M.to(h)]);
+  if (gen > MaxGeneration)
+  {
+    S.hitRefinementDepth = true;
+    return false;
+  }
   if (tryFlip(e, 1e-3))
     return true;
   // A split at the midpoint leaves the surface as it is: each new face is a part of an old one, so
@@ -1380,7 +1395,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
   SplitFloor.resize(M.vertexCapacity(), -1.0);
   SplitFloor[v] = alpha;
   SplitCause.resize(M.vertexCapacity(), Invalid);
-  SplitCauseVersion.resize(M.vertexCapacity(), 0);
+  Generation.resize(M.vertexCapacity(), 0);
+  Generation[v] = gen;
   {
     const int nf = M.faceCapacity();
     FErr.resize(nf, 0.0);
@@ -1414,10 +1430,7 @@ bool Remesher::splitLongestSide(int f, double alpha)
   optimizeVertex(v, Theta);
   flipAround(v);
   if (!M.isDeletedFace(f))
-  {
     SplitCause[v] = f;
-    SplitCauseVersion[v] = M.faceVersion(f);
-  }
   return true;
 }
 
@@ -1784,6 +1797,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
+    std::fprintf(stderr, "   angle-pass iterations %lld\n", S.iterations);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
     last = now;
   };
@@ -1815,6 +1829,8 @@ bool Remesher::run()
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
   if (S.hitOperationCap)
     Res.warnings.push_back("the operation cap ended the angle pass (Options::maxOperations)");
+  if (S.hitRefinementDepth)
+    Res.warnings.push_back("some splits were refused: local refinement reached its depth limit");
   if (!S.reachedMinAngle && !Aborted)
   {
     std::ostringstream w;

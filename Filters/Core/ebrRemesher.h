@@ -34,7 +34,9 @@
  *
  * Termination. Every loop pops one queue entry per iteration; entries are pushed only by an applied
  * operator, a bounded number each. Collapses remove a vertex, splits add one and stop at
- * Options::maxVertices, and all operators together stop at Options::maxOperations. Hence the run ends
+ * Options::maxVertices (and at six generations of splits in one place: a split vertex is one
+ * generation younger than the edge it splits), and all operators together stop at
+ * Options::maxOperations. Hence the run ends
  * after finitely many steps whatever the input; hitting a cap is reported in Stats.
  *
  * Determinism: ties are broken by ids, no hashing decides an order, no random numbers.
@@ -120,6 +122,7 @@ struct Stats
   long long finalRelocations = 0, failedFaces = 0, iterations = 0;
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
+  bool hitRefinementDepth = false; ///< a split was refused: 6 generations of splits at one place
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
   double seconds = 0;
