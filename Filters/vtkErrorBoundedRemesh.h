@@ -133,7 +133,7 @@ public:
 
   ///@{
   /**
-   * Expert: cap on the iterations of the angle pass; 0 (default) means 200 x (input triangles) + 10000.
+   * Expert: cap on the iterations of the angle pass; 0 (default) means 50 x (input triangles) + 10000.
    * Range [0, VTK_ID_MAX].
    */
   vtkSetClampMacro(MaximumNumberOfIterations, vtkIdType, 0, VTK_ID_MAX);

@@ -413,7 +413,7 @@ bool Remesher::setUp()
     mn = std::min(mn, faceMinAngle(f));
   S.inputMinAngle = nt > 0 ? mn : 0;
   MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * S.inputVertices + 1000;
-  MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 200LL * nt + 10000;
+  MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;
   return true;
 }
 

@@ -101,7 +101,7 @@ struct Options
   bool finalRelocation = true;
   /// Vertex cap for splits; 0 means 4 * (input vertices) + 1000.
   int maxVertices = 0;
-  /// Cap on applied operators plus failed attempts of phase 3; 0 means 200 * (input faces) + 10000.
+  /// Cap on applied operators plus failed attempts of phase 3; 0 means 50 * (input faces) + 10000.
   long long maxOperations = 0;
   /// Deepest longest-edge bisection when certifying one triangle (at most 2048 bisections per
   /// triangle whatever the depth). Default 24. Range [0, 40].

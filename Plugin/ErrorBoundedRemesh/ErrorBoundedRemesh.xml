@@ -150,7 +150,7 @@
                             panel_visibility="advanced">
         <Documentation>
           Expert: cap on the iterations of the angle pass; 0 (default) means
-          200 x (input triangles) + 10000. Range [0, VTK_ID_MAX]; negative values are clamped to 0.
+          50 x (input triangles) + 10000. Range [0, VTK_ID_MAX]; negative values are clamped to 0.
         </Documentation>
       </IdTypeVectorProperty>
 
