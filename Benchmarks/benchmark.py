@@ -76,11 +76,16 @@ def main():
     ap.add_argument("--set", default="quick", choices=sorted(SETS))
     ap.add_argument("--out", default="benchmark-out")
     ap.add_argument("--timeout", type=float, default=1800)
+    ap.add_argument("--hd-error", default="1e-6",
+                    help="meshmetrics --hd-error (fraction of the diagonal); our outputs sit close to the bound, "
+                         "so 1e-5 often leaves the verdict undecided")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = []
     header = ("| input | theta | delta %bb | #V in | #V out | #F out | min angle | reached | error %bb (own) "
-              + ("| error %bb (meshmetrics) | verdict " if args.meshmetrics else "")
+              + ("| min angle (meshmetrics) | error %bb (meshmetrics, certified upper) | verdict | topology kept "
+                 "| self-int. in/out "
+                 if args.meshmetrics else "")
               + "| time s | peak MiB |")
     print(header)
     print("|" + "---|" * (header.count("|") - 1))
@@ -106,14 +111,23 @@ def main():
                f"{'yes' if s['reached_min_angle'] else 'no'} | {100 * s['achieved_max_error_abs'] / diag:.4f} ")
         if args.meshmetrics:
             mrc, _, _, mout, _ = run_measured(
-                [args.meshmetrics, "--theta", str(theta), "--delta", str(delta / 100.0), "--hd-error", "1e-5",
-                 "--no-cgal-bounded", "--no-approx", "--compact", src, dst], args.timeout)
+                [args.meshmetrics, "--theta", str(theta), "--delta", str(delta / 100.0), "--hd-error",
+                 args.hd_error, "--no-cgal-bounded", "--no-approx", "--compact", src, dst], args.timeout)
             try:
                 m = json.loads(mout)
                 h = m["hausdorff"]
-                row += f"| {100 * h['summary']['upper_rel']:.4f} | {h['delta_check']['verdict']} "
+                topo = []
+                for k in ("input", "output"):
+                    mm, tt = m[k]["mesh"], m[k]["topology"]
+                    topo.append((mm["connected_components"], mm["boundary_loops"], mm["euler_characteristic"],
+                                 mm["orientable_without_duplication"], tt["is_2_manifold"]))
+                kept = "yes" if topo[0][:4] == topo[1][:4] and topo[1][4] else f"NO {topo[0]} -> {topo[1]}"
+                si = [m[k]["mesh"]["self_intersections"].get("intersecting_face_pairs", "?") for k in ("input", "output")]
+                row += (f"| {m['output']['angles']['min_deg']:.2f} | {100 * h['summary']['upper_rel']:.4f} | {h['delta_check']['verdict']} | {kept} "
+                        f"| {si[0]}/{si[1]} ")
             except Exception:  # noqa: BLE001 - a checker failure is reported in the table
-                row += f"| checker failed rc={mrc} | |"
+                row += f"| checker failed rc={mrc} | | | | "
+
         row += f"| {secs:.2f} | {rss:.0f} |"
         print(row)
         sys.stdout.flush()
