@@ -151,6 +151,35 @@ inline double minAngle(const Vec3& a, const Vec3& b, const Vec3& c)
   return std::max(0.0, std::min({ a0, a1, a2 }));
 }
 
+/// Signed volume (times 6) of the tetrahedron (a, b, c, d).
+inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return (b - a).cross(c - a).dot(d - a);
+}
+
+/// True if segment [p, q] crosses the interior of triangle (a, b, c) properly: strictly on both
+/// sides of its plane and strictly inside its three edges (touching and coplanar cases are false).
+inline bool segmentCrossesTriangle(
+  const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double eps)
+{
+  const double dp = orient3d(a, b, c, p), dq = orient3d(a, b, c, q);
+  if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps)))
+    return false;
+  const double s0 = orient3d(p, q, a, b), s1 = orient3d(p, q, b, c), s2 = orient3d(p, q, c, a);
+  return (s0 > eps && s1 > eps && s2 > eps) || (s0 < -eps && s1 < -eps && s2 < -eps);
+}
+
+/// True if two triangles cross: an edge of one passes properly through the other. Pairs that only
+/// touch, or lie in one plane, are not reported.
+inline bool trianglesCross(const Vec3 t[3], const Vec3 u[3], double eps)
+{
+  for (int k = 0; k < 3; ++k)
+    if (segmentCrossesTriangle(t[k], t[(k + 1) % 3], u[0], u[1], u[2], eps) ||
+      segmentCrossesTriangle(u[k], u[(k + 1) % 3], t[0], t[1], t[2], eps))
+      return true;
+  return false;
+}
+
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
 inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <sstream>
 
 namespace ebr
@@ -59,17 +60,17 @@ int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris)
 
 namespace
 {
-constexpr int NewVertex = -2; // vertex id of the vertex a split proposes
 constexpr double Inf = std::numeric_limits<double>::infinity();
 // Most bisections one triangle's certificate may use. Refinement concentrates where the bound is tight
 // (along a fold or a split line), so a deep limit stays cheap; a triangle that needs more is not
 // certified, which only costs a rejected operator.
 constexpr int PieceBudget = 2048;
+constexpr double CertificationMargin = 1e-3;
 
 struct NewTri
 {
-  int Id;     // existing face id it keeps, or -(k+1) for the k-th face the operator appends
-  int V[3];   // vertex ids (NewVertex for the split vertex)
+  int Id;     // the existing face id it keeps (collapses, flips and relocations append no face)
+  int V[3];   // vertex ids
   Vec3 Ref[2]; // unit normals the new face must not flip against (zero = none)
 };
 
@@ -77,14 +78,11 @@ struct Proposal
 {
   int Moved = Invalid; // existing vertex that moves (collapse survivor, relocation)
   Vec3 MovedPos;
-  bool HasNew = false; // split vertex
-  Vec3 NewPos;
   std::vector<int> OldFaces;
   std::vector<NewTri> Tris;
   void clear()
   {
     Moved = Invalid;
-    HasNew = false;
     OldFaces.clear();
     Tris.clear();
   }
@@ -132,7 +130,7 @@ struct Certificate
   std::vector<int> Affected;               // input faces re-certified
   std::vector<double> AffectedBound;       // their bounds
   std::vector<std::vector<int>> Witnesses; // their witness refs (Cand::Ref convention)
-  VInfo MovedInfo, NewInfo;
+  VInfo MovedInfo;
 };
 
 struct HeapEntry
@@ -187,8 +185,6 @@ private:
   // ---- proposal helpers
   Vec3 pos(const Proposal& p, int v) const
   {
-    if (v == NewVertex)
-      return p.NewPos;
     if (v == p.Moved)
       return p.MovedPos;
     return M.position(v);
@@ -198,11 +194,11 @@ private:
   bool checkGeometry(const Proposal& p, double& newMin) const;
   double oldMinAngle(const Proposal& p) const;
   bool certify(const Proposal& p, Certificate& c);
-  void commit(const Proposal& p, Certificate& c, const std::vector<int>& appended);
+  void addFacesAround(int v, int stamp, std::vector<Cand>& out);
+  void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
   void proposeRelocation(int v, const Vec3& at, Proposal& p) const;
   void proposeFlip(int e, Proposal& p) const;
-  void proposeSplit(int e, const Vec3& at, Proposal& p) const;
 
   // ---- error measure
   // Exact distance to the input through the query (the locator).
@@ -301,12 +297,24 @@ private:
   int MaxV = 0;
   bool Aborted = false;
   mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0;
-  long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0;
+  long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
   double ProgressLo = 0, ProgressHi = 1;
   long long ProgressTick = 0;
+
+  // Uniform hash grid of the remesh faces' bounding boxes, for the self-intersection constraint.
+  // (An unordered map is fine here: it only answers "is there a crossing face", never an order.)
+  double GridH = 1;
+  Vec3 GridO = Vec3::Zero();
+  std::unordered_map<uint64_t, std::vector<int>> Grid;
+  std::vector<std::vector<uint64_t>> GridKeys; // per face, the cells it is in
+  void gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
+  void gridInsert(int f);
+  void gridRemove(int f);
+  bool crossesOtherFaces(const Proposal& p);
+  std::vector<uint64_t> TmpKeys;
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
@@ -318,7 +326,10 @@ private:
 bool Remesher::setUp()
 {
   Theta = Opt.minAngle;
-  Delta = Opt.maxError;
+  // Certificates are made for a bound 0.1% below the user's: it absorbs floating-point rounding of
+  // the certificate arithmetic many times over, and lets an independent checker working at 1e-6 of
+  // the diagonal decide "within the bound" instead of "undecided".
+  Delta = Opt.maxError * (1.0 - CertificationMargin);
   S.inputFaces = static_cast<int>(InT.size());
   auto rep = M.fromTriangles(InP, InT);
   if (!rep.ok)
@@ -389,6 +400,17 @@ bool Remesher::setUp()
     InRadius[f] = std::sqrt(std::max({ (a - InCenter[f]).squaredNorm(),
       (b - InCenter[f]).squaredNorm(), (c - InCenter[f]).squaredNorm() }));
   }
+  {
+    Vec3 lo = InP[InT[0][0]], hi = lo;
+    for (const auto& t : InT)
+      for (int v : t)
+      {
+        lo = lo.cwiseMin(InP[v]);
+        hi = hi.cwiseMax(InP[v]);
+      }
+    GridO = lo;
+    GridH = std::max((hi - lo).maxCoeff() / 64.0, 1e-300);
+  }
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
   Refs.assign(M.faceCapacity(), {});
@@ -408,6 +430,9 @@ bool Remesher::setUp()
   }
   InStamp.assign(nt, 0);
   FaceStamp.assign(M.faceCapacity(), 0);
+  GridKeys.assign(M.faceCapacity(), {});
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    gridInsert(f);
   double mn = 180;
   for (int f = 0; f < M.faceCapacity(); ++f)
     mn = std::min(mn, faceMinAngle(f));
@@ -814,6 +839,103 @@ double Remesher::boundInputTriangle(
   return result;
 }
 
+void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const
+{
+  keys.clear();
+  const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+  int i0[3], i1[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    i0[k] = static_cast<int>(std::floor((lo[k] - GridO[k]) / GridH));
+    i1[k] = static_cast<int>(std::floor((hi[k] - GridO[k]) / GridH));
+  }
+  for (int x = i0[0]; x <= i1[0]; ++x)
+    for (int y = i0[1]; y <= i1[1]; ++y)
+      for (int z = i0[2]; z <= i1[2]; ++z)
+        keys.push_back((static_cast<uint64_t>(static_cast<uint32_t>(x) & 0x1fffff) << 42) |
+          (static_cast<uint64_t>(static_cast<uint32_t>(y) & 0x1fffff) << 21) |
+          static_cast<uint64_t>(static_cast<uint32_t>(z) & 0x1fffff));
+}
+
+void Remesher::gridInsert(int f)
+{
+  if (static_cast<int>(GridKeys.size()) <= f)
+    GridKeys.resize(M.faceCapacity());
+  auto fv = M.faceVertices(f);
+  gridCells(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), GridKeys[f]);
+  for (uint64_t k : GridKeys[f])
+    Grid[k].push_back(f);
+}
+
+void Remesher::gridRemove(int f)
+{
+  if (f >= static_cast<int>(GridKeys.size()))
+    return;
+  for (uint64_t k : GridKeys[f])
+  {
+    auto& cell = Grid[k];
+    auto it = std::find(cell.begin(), cell.end(), f);
+    if (it != cell.end())
+    {
+      *it = cell.back();
+      cell.pop_back();
+    }
+  }
+  GridKeys[f].clear();
+}
+
+// Geometry constraint, global part: no new triangle may cross a face of the rest of the remesh
+// (faces sharing an edge with it are left to the fold-over test).
+bool Remesher::crossesOtherFaces(const Proposal& p)
+{
+  ++FaceStampNow;
+  for (int f : p.OldFaces)
+    FaceStamp[f] = FaceStampNow;
+  for (const auto& t : p.Tris)
+  {
+    const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
+    const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
+      (tp[0] - tp[2]).squaredNorm() });
+    const double eps = 1e-12 * scale * std::sqrt(scale);
+    gridCells(tp[0], tp[1], tp[2], TmpKeys);
+    for (uint64_t k : TmpKeys)
+    {
+      auto it = Grid.find(k);
+      if (it == Grid.end())
+        continue;
+      for (int g : it->second)
+      {
+        if (FaceStamp[g] == FaceStampNow || M.isDeletedFace(g))
+          continue;
+        auto gv = M.faceVertices(g);
+        int shared = 0;
+        for (int a : gv)
+          for (int b : t.V)
+            shared += a == b ? 1 : 0;
+        if (shared >= 2)
+          continue;
+        const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+        if (trianglesCross(tp, up, eps))
+          return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.
+void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out)
+{
+  M.vertexFaces(v, TmpFaces);
+  for (int f : TmpFaces)
+    if (FaceStamp[f] != stamp)
+    {
+      FaceStamp[f] = stamp;
+      auto fv = M.faceVertices(f);
+      out.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f);
+    }
+}
+
 // Fidelity constraint of a proposal: every new triangle and every input face whose certificate
 // names a removed or changed face must be certified within delta.
 bool Remesher::certify(const Proposal& p, Certificate& c)
@@ -832,23 +954,12 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       return false;
     }
   }
-  if (p.HasNew)
+  if (crossesOtherFaces(p))
   {
-    {
-      // hints: the closest faces of the triangles' other corners
-      int h1 = Invalid, h2 = Invalid;
-      for (const auto& t : p.Tris)
-        for (int v : t.V)
-          if (v >= 0)
-            (h1 == Invalid ? h1 : h2) = VI[v].F;
-      c.NewInfo = queryNear(p.NewPos, h1, h2);
-    }
-    if (c.NewInfo.D > Delta)
-      return false;
+    ++FailCrossing;
+    return false;
   }
   auto info = [&](int v) -> const VInfo& {
-    if (v == NewVertex)
-      return c.NewInfo;
     if (v == p.Moved)
       return c.MovedInfo;
     return VI[v];
@@ -882,9 +993,6 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     c.TriBound[k] = b;
   }
   // input -> remesh: the input faces whose witnesses are removed or changed
-  ++FaceStampNow;
-  for (int f : p.OldFaces)
-    FaceStamp[f] = FaceStampNow;
   ++InStampNow;
   for (int f : p.OldFaces)
   {
@@ -915,18 +1023,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     FaceStamp[f] = ringStamp;
   for (const auto& t : p.Tris)
     for (int v : t.V)
-    {
-      if (v < 0)
-        continue;
-      M.vertexFaces(v, TmpFaces);
-      for (int f : TmpFaces)
-        if (FaceStamp[f] != ringStamp)
-        {
-          FaceStamp[f] = ringStamp;
-          auto fv = M.faceVertices(f);
-          base.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f);
-        }
-    }
+      addFacesAround(v, ringStamp, base);
   std::vector<Cand> all, cands;
   std::vector<int> wit;
   for (int t : c.Affected)
@@ -955,7 +1052,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   return true;
 }
 
-void Remesher::commit(const Proposal& p, Certificate& c, const std::vector<int>& appended)
+void Remesher::commit(const Proposal& p, Certificate& c)
 {
   const int nf = M.faceCapacity();
   if (static_cast<int>(FErr.size()) < nf)
@@ -966,9 +1063,15 @@ void Remesher::commit(const Proposal& p, Certificate& c, const std::vector<int>&
   }
   if (static_cast<int>(VI.size()) < M.vertexCapacity())
     VI.resize(M.vertexCapacity());
-  auto resolve = [&](int ref) { return ref >= 0 ? ref : (p.Tris[-ref - 1].Id >= 0 ? p.Tris[-ref - 1].Id : appended[-p.Tris[-ref - 1].Id - 1]); };
+  // candidate refs: >= 0 an unchanged face, < 0 the new triangle -(ref + 1) of the proposal
+  auto resolve = [&](int ref) { return ref >= 0 ? ref : p.Tris[-ref - 1].Id; };
   for (int f : p.OldFaces)
+  {
     Refs[f].clear();
+    gridRemove(f);
+  }
+  for (const auto& t : p.Tris)
+    gridInsert(t.Id);
   for (size_t k = 0; k < p.Tris.size(); ++k)
     FErr[resolve(-static_cast<int>(k) - 1)] = c.TriBound[k];
   if (p.Moved != Invalid)
@@ -1065,33 +1168,6 @@ void Remesher::proposeFlip(int e, Proposal& p) const
   p.Tris.push_back({ fb, { vc, vd, vb }, { na, nb } });
 }
 
-void Remesher::proposeSplit(int e, const Vec3& at, Proposal& p) const
-{
-  p.clear();
-  p.HasNew = true;
-  p.NewPos = at;
-  const int h0 = 2 * e, o0 = h0 ^ 1;
-  const int va = M.from(h0), vb = M.to(h0);
-  const int fh = M.face(h0), fo = M.face(o0);
-  int k = 0;
-  if (fh != Invalid)
-  {
-    const int vc = M.to(M.next(h0));
-    Vec3 n = faceNormal(fh);
-    p.OldFaces.push_back(fh);
-    p.Tris.push_back({ fh, { va, NewVertex, vc }, { n, Vec3::Zero() } });
-    p.Tris.push_back({ -(++k), { NewVertex, vb, vc }, { n, Vec3::Zero() } });
-  }
-  if (fo != Invalid)
-  {
-    const int vd = M.to(M.next(o0));
-    Vec3 n = faceNormal(fo);
-    p.OldFaces.push_back(fo);
-    p.Tris.push_back({ fo, { NewVertex, va, vd }, { n, Vec3::Zero() } });
-    p.Tris.push_back({ -(++k), { vb, NewVertex, vd }, { n, Vec3::Zero() } });
-  }
-}
-
 // ================================================================================================
 // Operators
 //
@@ -1186,7 +1262,7 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
       continue;
     M.collapse(hh);
     M.setPosition(keep, at);
-    commit(p, c, {});
+    commit(p, c);
     return keep;
   }
   return Invalid;
@@ -1196,8 +1272,7 @@ bool Remesher::tryFlip(int e, double margin)
 {
   if (!Opt.allowFlips || !M.isFlipOk(e))
     return false;
-  const int h = 2 * e;
-  // never flip across a seam copy pair (both ends locked on a boundary are handled by isFlipOk)
+  // (seam edges are boundary edges of the cut mesh: isFlipOk refuses them)
   Proposal p;
   proposeFlip(e, p);
   double newMin;
@@ -1208,9 +1283,8 @@ bool Remesher::tryFlip(int e, double margin)
   Certificate c;
   if (!certify(p, c))
     return false;
-  (void)h;
   M.flip(e);
-  commit(p, c, {});
+  commit(p, c);
   ++S.flips;
   return true;
 }
@@ -1231,7 +1305,7 @@ bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
   M.setPosition(v, target);
   for (int f : p.OldFaces)
     M.touchFace(f);
-  commit(p, c, {});
+  commit(p, c);
   return true;
 }
 
@@ -1410,6 +1484,9 @@ bool Remesher::splitLongestSide(int f, double alpha)
         continue;
       const int half = added[k++];
       FErr[half] = FErr[parent];
+      gridRemove(parent);
+      gridInsert(parent);
+      gridInsert(half);
       std::vector<int> users;
       for (int t : Refs[parent])
       {
@@ -1748,20 +1825,8 @@ void Remesher::extract()
     cands.clear();
     ++FaceStampNow;
     for (int w : InWit[t])
-    {
-      auto fv = M.faceVertices(w);
-      for (int v : fv)
-      {
-        M.vertexFaces(v, TmpFaces);
-        for (int g : TmpFaces)
-          if (FaceStamp[g] != FaceStampNow)
-          {
-            FaceStamp[g] = FaceStampNow;
-            auto gv = M.faceVertices(g);
-            cands.emplace_back(M.position(gv[0]), M.position(gv[1]), M.position(gv[2]), g);
-          }
-      }
-    }
+      for (int v : M.faceVertices(w))
+        addFacesAround(v, FaceStampNow, cands);
     double b = boundInputTriangle(static_cast<int>(t), cands, Inf, tol, wit);
     i2r = std::max(i2r, std::min(b, InErr[t]));
   }
@@ -1797,7 +1862,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
-    std::fprintf(stderr, "   angle-pass iterations %lld\n", S.iterations);
+    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
     last = now;
   };

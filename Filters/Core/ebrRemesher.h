@@ -88,7 +88,8 @@ struct Options
 {
   /// Minimal angle theta, degrees. Meaningful range [0, 60); 30 to 40 in practice. Default 30.
   double minAngle = 30.0;
-  /// Error bound delta, absolute distance (> 0). No default: the caller computes it.
+  /// Error bound delta, absolute distance (> 0). No default: the caller computes it. Certificates are
+  /// made for 0.999 * maxError, a margin for rounding and for independent checkers.
   double maxError = 0.0;
   /// Run the fidelity-only simplification (phase 2). Default true.
   bool initialSimplification = true;

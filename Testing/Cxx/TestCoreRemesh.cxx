@@ -267,6 +267,57 @@ TEST_CASE(VertexCapStopsSplits)
   CHECK(r.stats.maxError <= opt.maxError * (1 + 1e-12));
 }
 
+namespace
+{
+// Independent crossing test: segment against triangle by barycentric solve (not the core's predicate).
+bool segHitsTri(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 d = q - p, e1 = b - a, e2 = c - a;
+  Eigen::Matrix3d m;
+  m << -d, e1, e2;
+  if (std::abs(m.determinant()) < 1e-18)
+    return false;
+  const Vec3 x = m.fullPivLu().solve(p - a); // p + t d = a + u e1 + v e2
+  const double t = x[0], u = x[1], v = x[2], tol = 1e-9;
+  return t > tol && t < 1 - tol && u > tol && v > tol && u + v < 1 - tol;
+}
+
+int crossingPairs(const std::vector<Vec3>& P, const Tris& T)
+{
+  int n = 0;
+  for (size_t i = 0; i < T.size(); ++i)
+    for (size_t j = i + 1; j < T.size(); ++j)
+    {
+      int shared = 0;
+      for (int a : T[i])
+        for (int b : T[j])
+          shared += a == b;
+      if (shared > 0)
+        continue;
+      bool hit = false;
+      for (int k = 0; k < 3 && !hit; ++k)
+        hit = segHitsTri(P[T[i][k]], P[T[i][(k + 1) % 3]], P[T[j][0]], P[T[j][1]], P[T[j][2]]) ||
+          segHitsTri(P[T[j][k]], P[T[j][(k + 1) % 3]], P[T[i][0]], P[T[i][1]], P[T[i][2]]);
+      n += hit;
+    }
+  return n;
+}
+} // namespace
+
+TEST_CASE(ThinShellDoesNotCrossItself)
+{
+  // a flattened ellipsoid: two sheets closer than twice the bound almost everywhere, so collapses and
+  // relocations could push one sheet through the other; the crossing constraint must refuse that
+  Soup s = icosphere(3);
+  for (auto& p : s.P)
+    p[2] *= 0.003;
+  CHECK(crossingPairs(s.P, s.T) == 0);
+  auto c = runAndCheck(s, 30, 0.003, false, 3);
+  CHECK(c.R.ok);
+  const int crossings = crossingPairs(c.R.points, c.R.triangles);
+  CHECK_MSG(crossings == 0, std::to_string(crossings) + " crossing face pairs");
+}
+
 int main(int argc, char* argv[])
 {
   return testing_ebr::runAll(argc, argv);
