@@ -14,8 +14,9 @@
  *
  * The bound is certified, not sampled: the distance to a triangle is convex, so over a triangle its
  * maximum is reached at a corner; both directions of the Hausdorff distance are bounded that way with
- * longest-edge refinement where needed, against a vtkStaticCellLocator built once on the input. An operator
- * whose result cannot be certified within the bound is not applied.
+ * longest-edge refinement where needed, against a vtkStaticCellLocator built once on the input. An
+ * operator whose result cannot be certified within the bound (0.999 of it, a margin for rounding) is
+ * not applied, nor one that would make the surface cross itself.
  *
  * Input: vtkPolyData. Triangles are used as they are; quads, polygons and triangle strips are
  * triangulated; vertices and lines are dropped with a warning; triangles that repeat a point are
