@@ -12,6 +12,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -256,8 +257,9 @@ int main(int argc, char* argv[])
     remesh->SetMaximumHausdorffDistance(maxErrorPercent / 100.0);
   }
   remesh->SetInitialSimplification(simplify);
-  MessageLog log;
+  MessageLog log, pipelineLog;
   log.watch(remesh);
+  pipelineLog.watch(remesh->GetExecutive()); // its generic "returned failure" dump adds nothing
   remesh->Update();
   for (const auto& w : log.Warnings)
     if (!quiet)

@@ -314,6 +314,7 @@ private:
   void gridInsert(int f);
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
+  bool crossedBefore(const Proposal& p, int g, double eps) const;
   std::vector<uint64_t> TmpKeys;
 
   // scratch
@@ -342,7 +343,14 @@ bool Remesher::setUp()
     Res.message = "input triangles repeat a vertex; call dropRepeatedVertexFaces() first";
     return false;
   }
-  S.inputVertices = M.numVertices();
+  {
+    // seam copies are one input vertex
+    std::vector<int> orig;
+    for (int v = 0; v < M.vertexCapacity(); ++v)
+      orig.push_back(M.originalVertex(v));
+    std::sort(orig.begin(), orig.end());
+    S.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
+  }
   S.seamEdges = rep.seamEdges;
   S.reorientedFaces = rep.reorientedFaces;
   if (rep.seamEdges > 0)
@@ -884,8 +892,25 @@ void Remesher::gridRemove(int f)
   GridKeys[f].clear();
 }
 
+// True if one of the faces a proposal replaces already crosses face g: the crossing is then the
+// input's own (an input that intersects itself), not one the operator makes.
+bool Remesher::crossedBefore(const Proposal& p, int g, double eps) const
+{
+  auto gv = M.faceVertices(g);
+  const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+  for (int f : p.OldFaces)
+  {
+    auto fv = M.faceVertices(f);
+    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
+    if (trianglesCross(tp, up, eps))
+      return true;
+  }
+  return false;
+}
+
 // Geometry constraint, global part: no new triangle may cross a face of the rest of the remesh
-// (faces sharing an edge with it are left to the fold-over test).
+// (faces sharing an edge with it are left to the fold-over test), unless a face it replaces crossed
+// that face already.
 bool Remesher::crossesOtherFaces(const Proposal& p)
 {
   ++FaceStampNow;
@@ -915,7 +940,7 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
         if (shared >= 2)
           continue;
         const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-        if (trianglesCross(tp, up, eps))
+        if (trianglesCross(tp, up, eps) && !crossedBefore(p, g, eps))
           return true;
       }
     }
@@ -1855,10 +1880,10 @@ bool Remesher::run()
   Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 40);
   if (!setUp())
     return false;
+  auto last = t0;
   auto lap = [&](const char* what) {
     if (!Trace)
       return;
-    static auto last = std::chrono::steady_clock::now();
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
