@@ -76,6 +76,7 @@ def main():
     ap.add_argument("--set", default="quick", choices=sorted(SETS))
     ap.add_argument("--out", default="benchmark-out")
     ap.add_argument("--timeout", type=float, default=1800)
+    ap.add_argument("--only", default="", help="comma-separated mesh files: run only these of the set")
     ap.add_argument("--hd-error", default="1e-6",
                     help="meshmetrics --hd-error (fraction of the diagonal); our outputs sit close to the bound, "
                          "so 1e-5 often leaves the verdict undecided")
@@ -90,7 +91,10 @@ def main():
     print(header)
     print("|" + "---|" * (header.count("|") - 1))
     sys.stdout.flush()
+    only = set(filter(None, args.only.split(",")))
     for mesh, theta, delta in SETS[args.set]:
+        if only and mesh not in only:
+            continue
         src = os.path.join(args.meshes, mesh)
         if not os.path.exists(src):
             print(f"| {mesh} | {theta} | {delta} | missing | | | | | |")

@@ -275,6 +275,8 @@ private:
 
   MinHeap FaceHeap, EdgeHeap;
   std::vector<int> Queued; // per face: the version it waits in FaceHeap with, or -1
+  std::vector<uint8_t> Treated; // per face id: how often an operator was applied for it
+  static constexpr int MaxTreatments = 16;
   std::vector<int> EdgeStamp;
   // A vertex made by a split remembers the angle whose queue entry caused it. A collapse that
   // removes it (or merges onto it) must beat that angle, so a collapse cannot simply undo a split
@@ -1632,7 +1634,10 @@ void Remesher::simplify()
 // Phase 3: the dynamic priority queue of small angles (paper, section 2). Stale entries (deleted face
 // or changed version) are skipped at pop; every face an operator changes or creates is pushed anew,
 // and so is the popped face if it survived unchanged (a split elsewhere). A face on which every
-// operator fails is dropped until an operator changes it. Iterations are capped by MaxOps.
+// operator fails is dropped until an operator changes it; a face id is treated at most MaxTreatments
+// times. Termination: collapses are bounded by the vertices ever created, splits by the vertex cap
+// and the generation limit, and every other applied operator is a treatment of some face id, of which
+// there are finitely many (ids are created only by splits); iterations are capped by MaxOps anyway.
 void Remesher::anglePass()
 {
   for (int f = 0; f < M.faceCapacity(); ++f)
@@ -1647,6 +1652,16 @@ void Remesher::anglePass()
     if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
       continue;
     Queued[f] = -1;
+    // A face that operators have already treated MaxTreatments times without getting it above theta
+    // is left as it is: other operators keep undoing the improvement (a cycle of relocation, split and
+    // collapse around it, seen on the bunny at 40 degrees). This bounds the work per face id.
+    if (static_cast<int>(Treated.size()) <= f)
+      Treated.resize(M.faceCapacity(), 0);
+    if (Treated[f] >= MaxTreatments)
+    {
+      S.hitTreatmentCap = true;
+      continue;
+    }
     if (++S.iterations > MaxOps)
     {
       S.hitOperationCap = true;
@@ -1742,6 +1757,9 @@ void Remesher::anglePass()
       ++S.failedFaces;
       continue;
     }
+    if (static_cast<int>(Treated.size()) <= f)
+      Treated.resize(M.faceCapacity(), 0);
+    ++Treated[f];
     // re-queue: faces around every touched vertex and their neighbours, and f itself
     for (int v : touched)
     {
@@ -1919,6 +1937,8 @@ bool Remesher::run()
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
   if (S.hitOperationCap)
     Res.warnings.push_back("the operation cap ended the angle pass (Options::maxOperations)");
+  if (S.hitTreatmentCap)
+    Res.warnings.push_back("some faces were left after 16 treatments that other operators undid");
   if (S.hitRefinementDepth)
     Res.warnings.push_back("some splits were refused: local refinement reached its depth limit");
   if (!S.reachedMinAngle && !Aborted)

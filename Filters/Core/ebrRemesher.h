@@ -36,8 +36,8 @@
  * Termination. Every loop pops one queue entry per iteration; entries are pushed only by an applied
  * operator, a bounded number each. Collapses remove a vertex, splits add one and stop at
  * Options::maxVertices (and at six generations of splits in one place: a split vertex is one
- * generation younger than the edge it splits), and all operators together stop at
- * Options::maxOperations. Hence the run ends
+ * generation younger than the edge it splits); a face id is treated at most 16 times, and all
+ * operators together stop at Options::maxOperations. Hence the run ends
  * after finitely many steps whatever the input; hitting a cap is reported in Stats.
  *
  * Determinism: ties are broken by ids, no hashing decides an order, no random numbers.
@@ -125,6 +125,7 @@ struct Stats
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
   bool hitRefinementDepth = false; ///< a split was refused: 6 generations of splits at one place
+  bool hitTreatmentCap = false;    ///< a face was left after 16 treatments that did not last
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
   double seconds = 0;
