@@ -1635,9 +1635,10 @@ void Remesher::simplify()
 // or changed version) are skipped at pop; every face an operator changes or creates is pushed anew,
 // and so is the popped face if it survived unchanged (a split elsewhere). A face on which every
 // operator fails is dropped until an operator changes it; a face id is treated at most MaxTreatments
-// times. Termination: collapses are bounded by the vertices ever created, splits by the vertex cap
-// and the generation limit, and every other applied operator is a treatment of some face id, of which
-// there are finitely many (ids are created only by splits); iterations are capped by MaxOps anyway.
+// times by collapses, flips and relocations. Termination: splits are bounded by the vertex cap and
+// the generation limit, collapses by the vertices ever created, and every flip or relocation is a
+// treatment of some face id, of which there are finitely many (ids are created only by splits);
+// iterations are capped by MaxOps anyway.
 void Remesher::anglePass()
 {
   for (int f = 0; f < M.faceCapacity(); ++f)
@@ -1688,7 +1689,7 @@ void Remesher::anglePass()
     }
     // remember the neighbourhood to re-queue what changes
     const auto fv = M.faceVertices(f);
-    bool done = false;
+    bool done = false, splitDone = false;
     int touched[3] = { Invalid, Invalid, Invalid };
     if (const int keep = tryCollapse(hmin, alpha, false); keep != Invalid)
     {
@@ -1738,6 +1739,7 @@ void Remesher::anglePass()
       if (splitLongestSide(f, alpha))
       {
         done = true;
+        splitDone = true;
         // the new vertex (if any) is the last one; flips may have happened around it
         if (M.vertexCapacity() > vcap)
           touched[0] = M.vertexCapacity() - 1;
@@ -1757,9 +1759,13 @@ void Remesher::anglePass()
       ++S.failedFaces;
       continue;
     }
-    if (static_cast<int>(Treated.size()) <= f)
-      Treated.resize(M.faceCapacity(), 0);
-    ++Treated[f];
+    // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
+    if (!splitDone)
+    {
+      if (static_cast<int>(Treated.size()) <= f)
+        Treated.resize(M.faceCapacity(), 0);
+      ++Treated[f];
+    }
     // re-queue: faces around every touched vertex and their neighbours, and f itself
     for (int v : touched)
     {
