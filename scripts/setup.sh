@@ -25,8 +25,10 @@ if [ -n "$missing" ]; then
   apt-get install -y -qq --no-install-recommends $missing > /dev/null
 fi
 
+mkdir -p "$build"
+log="$build/configure.log"
 cmake -S "$here" -B "$build" -G Ninja \
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk \
-  -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release > "$build.configure.log" 2>&1 \
-  || { cat "$build.configure.log"; exit 1; }
+  -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release > "$log" 2>&1 \
+  || { cat "$log"; exit 1; }
 cmake --build "$build" -j "${JOBS:-2}"
