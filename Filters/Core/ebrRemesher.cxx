@@ -318,6 +318,8 @@ private:
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
   std::vector<uint64_t> TmpKeys;
+  std::vector<int> TestStamp;
+  int TestStampNow = 0;
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
@@ -925,6 +927,10 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
       (tp[0] - tp[2]).squaredNorm() });
     const double eps = 1e-12 * scale * std::sqrt(scale);
     gridCells(tp[0], tp[1], tp[2], TmpKeys);
+    const Vec3 lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]), hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    ++TestStampNow;
+    if (static_cast<int>(TestStamp.size()) < M.faceCapacity())
+      TestStamp.resize(M.faceCapacity(), 0);
     for (uint64_t k : TmpKeys)
     {
       auto it = Grid.find(k);
@@ -932,9 +938,16 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
         continue;
       for (int g : it->second)
       {
-        if (FaceStamp[g] == FaceStampNow || M.isDeletedFace(g))
+        if (FaceStamp[g] == FaceStampNow || TestStamp[g] == TestStampNow || M.isDeletedFace(g))
           continue;
+        TestStamp[g] = TestStampNow; // a face in several cells is tested once
         auto gv = M.faceVertices(g);
+        {
+          const Vec3 &a = M.position(gv[0]), &b = M.position(gv[1]), &c = M.position(gv[2]);
+          const Vec3 glo = a.cwiseMin(b).cwiseMin(c), ghi = a.cwiseMax(b).cwiseMax(c);
+          if ((glo.array() > hi.array()).any() || (ghi.array() < lo.array()).any())
+            continue; // boxes apart
+        }
         int shared = 0;
         for (int a : gv)
           for (int b : t.V)
