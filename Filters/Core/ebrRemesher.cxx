@@ -1830,7 +1830,7 @@ void Remesher::finalRelocation()
 
 // ================================================================================================
 // Phase 5: output. Seam copies (locked vertices with one input id) become one point again. The
-// reported errors are the certificates refined to 2% of delta.
+// reported errors are the certificates refined to 5% of delta.
 void Remesher::extract()
 {
   std::vector<int> map(M.vertexCapacity(), Invalid);
@@ -1856,7 +1856,7 @@ void Remesher::extract()
       Res.points.push_back(M.position(v));
     }
   }
-  const double tol = 0.02 * Delta;
+  const double tol = 0.05 * Delta;
   double r2i = 0, omin = 180;
   Res.triangles.clear();
   Res.faceMinAngle.clear();
