@@ -193,6 +193,7 @@ private:
   double faceMinAngle(int f) const;
   bool checkGeometry(const Proposal& p, double& newMin) const;
   double oldMinAngle(const Proposal& p) const;
+  double ringMinAngle(int v) const; ///< smallest angle of the faces around v
   bool certify(const Proposal& p, Certificate& c);
   void addFacesAround(int v, int stamp, std::vector<Cand>& out);
   void commit(const Proposal& p, Certificate& c);
@@ -304,7 +305,6 @@ private:
   // iteration of the angle pass and every failed split.
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
   double ProgressLo = 0, ProgressHi = 1;
-  long long ProgressTick = 0;
 
   // Uniform hash grid of the remesh faces' bounding boxes, for the self-intersection constraint.
   // (An unordered map is fine here: it only answers "is there a crossing face", never an order.)
@@ -469,6 +469,15 @@ double Remesher::faceMinAngle(int f) const
 {
   auto v = M.faceVertices(f);
   return minAngle(M.position(v[0]), M.position(v[1]), M.position(v[2]));
+}
+
+double Remesher::ringMinAngle(int v) const
+{
+  M.vertexFaces(v, TmpFaces);
+  double m = 180;
+  for (int f : TmpFaces)
+    m = std::min(m, faceMinAngle(f));
+  return m;
 }
 
 double Remesher::oldMinAngle(const Proposal& p) const
@@ -1375,10 +1384,7 @@ bool Remesher::relocateForQuality(int v, double margin)
   if (n == 0)
     return false;
   c /= n;
-  M.vertexFaces(v, TmpFaces);
-  double oldMin = 180;
-  for (int f : TmpFaces)
-    oldMin = std::min(oldMin, faceMinAngle(f));
+  const double oldMin = ringMinAngle(v);
   const Vec3 x = M.position(v);
   const Vec3 target = projectToInput(c, VI[v].F);
   for (double w : { 1.0, 0.5 })
@@ -1810,11 +1816,7 @@ void Remesher::finalRelocation()
   {
     if (M.isDeletedVertex(v) || M.isIsolated(v) || M.isLocked(v))
       continue;
-    M.vertexFaces(v, TmpFaces);
-    double m = 180;
-    for (int f : TmpFaces)
-      m = std::min(m, faceMinAngle(f));
-    order.emplace_back(m, v);
+    order.emplace_back(ringMinAngle(v), v);
   }
   std::sort(order.begin(), order.end());
   for (size_t i = 0; i < order.size(); ++i)
