@@ -331,6 +331,16 @@ int deterministic(const std::string& path)
   return 0;
 }
 
+// Runs a filter with default settings on pd, its errors and warnings collected in log.
+vtkSmartPointer<vtkErrorBoundedRemesh> runLogged(vtkPolyData* pd, Log& log)
+{
+  auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+  log.watch(f);
+  f->SetInputData(pd);
+  f->Update();
+  return f;
+}
+
 vtkSmartPointer<vtkPolyData> sphere(int res)
 {
   vtkNew<vtkSphereSource> s;
@@ -359,11 +369,8 @@ int badinput(const std::string&)
       polys->InsertNextCell(3, c);
     pd->SetPoints(pts);
     pd->SetPolys(polys);
-    vtkNew<vtkErrorBoundedRemesh> f;
     Log log;
-    log.watch(f);
-    f->SetInputData(pd);
-    f->Update();
+    auto f = runLogged(pd, log);
     CHECK(log.mentions(log.Errors, "non-manifold edge"));
     CHECK(log.mentions(log.Errors, "points 0 and 1"));
     CHECK(f->GetOutput()->GetNumberOfCells() == 0);
@@ -372,11 +379,8 @@ int badinput(const std::string&)
   {
     auto pd = sphere(12);
     pd->GetPoints()->SetPoint(5, std::nan(""), 0, 0);
-    vtkNew<vtkErrorBoundedRemesh> f;
     Log log;
-    log.watch(f);
-    f->SetInputData(pd);
-    f->Update();
+    auto f = runLogged(pd, log);
     CHECK(log.mentions(log.Errors, "NaN or infinite"));
     CHECK(log.mentions(log.Errors, "point 5"));
     CHECK(f->GetOutput()->GetNumberOfCells() == 0);
@@ -384,11 +388,8 @@ int badinput(const std::string&)
   // empty input: empty output, no error
   {
     vtkNew<vtkPolyData> pd;
-    vtkNew<vtkErrorBoundedRemesh> f;
     Log log;
-    log.watch(f);
-    f->SetInputData(pd);
-    f->Update();
+    auto f = runLogged(pd, log);
     CHECK(log.Errors.empty());
     CHECK(f->GetOutput()->GetNumberOfCells() == 0);
   }
@@ -441,11 +442,8 @@ int badinput(const std::string&)
     pd->GetPolys()->InsertNextCell(3, deg);
     pd->GetPolys()->Modified();
     pd->BuildCells();
-    vtkNew<vtkErrorBoundedRemesh> f;
     Log log;
-    log.watch(f);
-    f->SetInputData(pd);
-    f->Update();
+    auto f = runLogged(pd, log);
     CHECK(log.Errors.empty());
     CHECK(log.mentions(log.Warnings, "vertex cell"));
     CHECK(log.mentions(log.Warnings, "repeat a point"));
