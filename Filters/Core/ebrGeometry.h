@@ -180,6 +180,60 @@ inline bool trianglesCross(const Vec3 t[3], const Vec3 u[3], double eps)
   return false;
 }
 
+/**
+ * Normal of a plane through the common edge (e0, e1) of two triangles with third corners p1 and p2,
+ * bisecting their dihedral angle: near the edge, points on its positive side are closer to the first
+ * triangle. False when degenerate (then no plane is proposed). Any plane makes cutBound() valid; this
+ * one makes it tight.
+ */
+inline bool hingePlane(const Vec3& e0, const Vec3& e1, const Vec3& p1, const Vec3& p2, Vec3& normal)
+{
+  const Vec3 u = e1 - e0;
+  const double uu = u.squaredNorm();
+  if (!(uu > 0))
+    return false;
+  const Vec3 w1 = (p1 - e0) - ((p1 - e0).dot(u) / uu) * u, w2 = (p2 - e0) - ((p2 - e0).dot(u) / uu) * u;
+  const double l1 = w1.norm(), l2 = w2.norm();
+  if (!(l1 > 0 && l2 > 0))
+    return false;
+  normal = w1 / l1 - w2 / l2;
+  return normal.squaredNorm() > 1e-12;
+}
+
+/**
+ * Upper bound of min(f1, f2) over the triangle q, for convex f1, f2 (distances to two triangles),
+ * from a cut by the plane (o, m): on the part m.(x - o) >= 0 it uses f1, on the other part f2. Each
+ * part is a convex polygon whose corners are triangle corners and the points where the plane crosses
+ * an edge, so its maximum is at those corners. r1, r2: f1, f2 at the triangle corners. Stops early
+ * once the bound exceeds `stop`.
+ */
+template <class F1, class F2>
+inline double cutBound(const Vec3 q[3], const double r1[3], const double r2[3], const Vec3& o,
+  const Vec3& m, F1&& f1, F2&& f2, double stop)
+{
+  double s[3], b = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    s[i] = m.dot(q[i] - o);
+    if (s[i] >= 0)
+      b = std::max(b, r1[i]);
+    if (s[i] <= 0)
+      b = std::max(b, r2[i]);
+  }
+  for (int i = 0; i < 3 && b <= stop; ++i)
+  {
+    const int j = (i + 1) % 3;
+    if ((s[i] > 0 && s[j] < 0) || (s[i] < 0 && s[j] > 0))
+    {
+      const Vec3 x = q[i] + (s[i] / (s[i] - s[j])) * (q[j] - q[i]);
+      b = std::max(b, f1(x));
+      if (b <= stop)
+        b = std::max(b, f2(x));
+    }
+  }
+  return b;
+}
+
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
 inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -195,6 +195,7 @@ private:
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v) const; ///< smallest angle of the faces around v
   bool certify(const Proposal& p, Certificate& c);
+  bool certifyInputFaces(const Proposal& p, Certificate& c);
   void addFacesAround(int v, int stamp, std::vector<Cand>& out);
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
@@ -299,7 +300,8 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0;
+  double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -646,6 +648,41 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
     if (upper <= limit && upper <= enough)
       break;
   }
+  // Two adjacent input faces sharing the piece (it straddles their edge): a cut along their hinge
+  // bounds the piece with each face on its side. Only tried where it can decide the certificate.
+  if (upper > limit && nc >= 2 && pc.Lower <= limit)
+  {
+    for (int i = 0; i < nc && upper > limit; ++i)
+      for (int k = i + 1; k < nc && upper > limit; ++k)
+      {
+        const int f1 = cand[i], f2 = cand[k];
+        int edge = -1;
+        for (int e = 0; e < 3; ++e)
+          if (InAdj[f1][e] == f2)
+            edge = e;
+        if (edge < 0)
+          continue;
+        const auto& t1 = InT[f1];
+        const Vec3 &e0 = InP[t1[edge]], &e1 = InP[t1[(edge + 1) % 3]], &p1 = InP[t1[(edge + 2) % 3]];
+        const auto& t2 = InT[f2];
+        int opp = 0;
+        while (opp < 2 && (t2[opp] == t1[edge] || t2[opp] == t1[(edge + 1) % 3]))
+          ++opp;
+        Vec3 normal;
+        if (!hingePlane(e0, e1, p1, InP[t2[opp]], normal))
+          continue;
+        double r1[3], r2[3];
+        for (int j = 0; j < 3; ++j)
+        {
+          r1[j] = pc.I[j].F == f1 ? pc.I[j].D : inputDistanceTo(q[j], f1);
+          r2[j] = pc.I[j].F == f2 ? pc.I[j].D : inputDistanceTo(q[j], f2);
+        }
+        const double b = cutBound(
+          q, r1, r2, e0, normal, [&](const Vec3& x) { return inputDistanceTo(x, f1); },
+          [&](const Vec3& x) { return inputDistanceTo(x, f2); }, limit);
+        upper = std::min(upper, b);
+      }
+  }
   pc.Upper = upper;
 }
 
@@ -741,13 +778,27 @@ double Remesher::boundInputTriangle(
   // Rows: for each point, its position (3 doubles) then its distance to every candidate
   const int stride = 3 + nc;
   Rows.clear();
-  auto addRow = [&](const Vec3& x) {
+  // A row entry only has to be exact where it can decide something: at or below `limit`. Above it,
+  // any value in (limit, true distance] leads to the same decisions (a piece is certified only by
+  // entries <= limit, and a lower bound above the limit is still a proof of violation). So where a
+  // cheap lower bound of the distance already exceeds the limit, that bound is stored instead:
+  // the bounding sphere at the root, and at a midpoint the parent corners' entries minus the
+  // distance to them (the distance to a triangle is 1-Lipschitz).
+  auto addRow = [&](const Vec3& x, int ra, int rb, double half) {
     int id = static_cast<int>(Rows.size() / stride);
     Rows.push_back(x[0]);
     Rows.push_back(x[1]);
     Rows.push_back(x[2]);
-    for (const auto& c : cands)
-      Rows.push_back(distanceToTriangle(x, c.A, c.B, c.C));
+    for (int i = 0; i < nc; ++i)
+    {
+      const auto& c = cands[i];
+      double lb;
+      if (ra >= 0)
+        lb = std::max(Rows[ra * stride + 3 + i], Rows[rb * stride + 3 + i]) - half;
+      else
+        lb = (x - c.Center).norm() - c.Radius;
+      Rows.push_back(lb > limit ? lb : distanceToTriangle(x, c.A, c.B, c.C));
+    }
     return id;
   };
   auto rowPos = [&](int r) { return Vec3(Rows[r * stride], Rows[r * stride + 1], Rows[r * stride + 2]); };
@@ -778,7 +829,8 @@ double Remesher::boundInputTriangle(
         convArg = i;
       }
     }
-    const double lip = lower + coverRadius(rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]));
+    const Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
+    const double lip = lower + coverRadius(q[0], q[1], q[2]);
     pc.Lower = lower;
     if (conv <= lip)
     {
@@ -792,17 +844,65 @@ double Remesher::boundInputTriangle(
       pc.W[1] = arg[1];
       pc.W[2] = arg[2];
     }
+    // The piece straddles the common edge of two candidates (the closest ones of its corners): a cut
+    // along their hinge, each candidate on its side. Only tried where it can decide the certificate.
+    if (pc.Upper > limit && lower <= limit)
+      for (int a = 0; a < 3 && pc.Upper > limit; ++a)
+        for (int b = a + 1; b < 3 && pc.Upper > limit; ++b)
+        {
+          const int i1 = arg[a], i2 = arg[b];
+          if (i1 == i2 || (b == 2 && arg[1] == i2 && a == 0 && arg[0] == arg[1]))
+            continue;
+          const Cand &c1 = cands[i1], &c2 = cands[i2];
+          const Vec3* v1[3] = { &c1.A, &c1.B, &c1.C };
+          const Vec3* v2[3] = { &c2.A, &c2.B, &c2.C };
+          int shared = 0, s1[2] = { 0, 0 }, own1 = 3, own2 = 3;
+          bool in2[3] = { false, false, false };
+          for (int x = 0; x < 3; ++x)
+          {
+            bool found = false;
+            for (int y = 0; y < 3; ++y)
+              if (*v1[x] == *v2[y])
+              {
+                found = true;
+                in2[y] = true;
+              }
+            if (found && shared < 2)
+              s1[shared++] = x;
+            else if (!found)
+              own1 = x;
+          }
+          for (int y = 0; y < 3; ++y)
+            if (!in2[y])
+              own2 = y;
+          Vec3 normal;
+          if (shared != 2 || own1 == 3 || own2 == 3 ||
+            !hingePlane(*v1[s1[0]], *v1[s1[1]], *v1[own1], *v2[own2], normal))
+            continue;
+          const double r1[3] = { r[0][i1], r[1][i1], r[2][i1] }, r2[3] = { r[0][i2], r[1][i2], r[2][i2] };
+          const double bnd = cutBound(
+            q, r1, r2, *v1[s1[0]], normal,
+            [&](const Vec3& x) { return distanceToTriangle(x, c1.A, c1.B, c1.C); },
+            [&](const Vec3& x) { return distanceToTriangle(x, c2.A, c2.B, c2.C); }, limit);
+          if (bnd < pc.Upper)
+          {
+            pc.Upper = bnd;
+            pc.W[0] = pc.W[2] = i1;
+            pc.W[1] = i2;
+          }
+        }
   };
   auto less = [](const IPiece& x, const IPiece& y) { return x.Upper < y.Upper; };
   auto& heap = IHeap;
   heap.clear();
   const auto& T = InT[t];
   IPiece root;
-  root.P[0] = addRow(InP[T[0]]);
-  root.P[1] = addRow(InP[T[1]]);
-  root.P[2] = addRow(InP[T[2]]);
+  root.P[0] = addRow(InP[T[0]], -1, -1, 0);
+  root.P[1] = addRow(InP[T[1]], -1, -1, 0);
+  root.P[2] = addRow(InP[T[2]], -1, -1, 0);
   root.Depth = 0;
   eval(root);
+  ++ICalls;
   double lower = root.Lower;
   heap.push_back(root);
   int budget = PieceBudget;
@@ -822,6 +922,7 @@ double Remesher::boundInputTriangle(
     IPiece pc = heap.back();
     heap.pop_back();
     budget -= 1;
+    ++ISplits;
     int e = 0;
     double best = -1;
     Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
@@ -835,7 +936,7 @@ double Remesher::boundInputTriangle(
       }
     }
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
-    const int m = addRow(0.5 * (q[i0] + q[i1]));
+    const int m = addRow(0.5 * (q[i0] + q[i1]), pc.P[i0], pc.P[i1], 0.5 * std::sqrt(best));
     const int kids[2][3] = { { pc.P[i0], m, pc.P[i2] }, { m, pc.P[i1], pc.P[i2] } };
     for (const auto& k : kids)
     {
@@ -990,6 +1091,16 @@ void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out)
 bool Remesher::certify(const Proposal& p, Certificate& c)
 {
   ++CertifyCalls;
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  auto lap = [&](int k) {
+    if (Trace > 0)
+    {
+      auto t1 = Clock::now();
+      PhaseSec[k] += std::chrono::duration<double>(t1 - t0).count();
+      t0 = t1;
+    }
+  };
   c.TriBound.assign(p.Tris.size(), 0.0);
   c.Affected.clear();
   c.AffectedBound.clear();
@@ -1000,14 +1111,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     if (c.MovedInfo.D > Delta)
     {
       ++FailVertex;
+      lap(0);
       return false;
     }
   }
-  if (crossesOtherFaces(p))
-  {
-    ++FailCrossing;
-    return false;
-  }
+  lap(0);
   auto info = [&](int v) -> const VInfo& {
     if (v == p.Moved)
       return c.MovedInfo;
@@ -1025,9 +1133,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       queryNear(0.5 * (b + c3), hb, hc).D > Delta || queryNear(0.5 * (c3 + a), hc, ha).D > Delta)
     {
       ++FailScreen;
+      lap(2);
       return false;
     }
   }
+  lap(2);
   // remesh -> input
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
@@ -1037,10 +1147,12 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     if (b > Delta)
     {
       ++FailR2I;
+      lap(3);
       return false;
     }
     c.TriBound[k] = b;
   }
+  lap(3);
   // input -> remesh: the input faces whose witnesses are removed or changed
   ++InStampNow;
   for (int f : p.OldFaces)
@@ -1056,8 +1168,24 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       c.Affected.push_back(t);
     }
   }
-  if (c.Affected.empty())
-    return true;
+  if (!c.Affected.empty() && !certifyInputFaces(p, c))
+    return false;
+  lap(4);
+  // Geometry, global part, last: it is the most expensive test that rarely fails.
+  const bool crosses = crossesOtherFaces(p);
+  lap(1);
+  if (crosses)
+  {
+    ++FailCrossing;
+    return false;
+  }
+  return true;
+}
+
+// Input-to-remesh part of certify(): the input faces c.Affected, against the new triangles and the
+// faces around the patch.
+bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
+{
   std::sort(c.Affected.begin(), c.Affected.end());
   // candidates: the new triangles and the unchanged faces around the patch
   std::vector<Cand> base;
@@ -1077,6 +1205,53 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   std::vector<int> wit;
   for (int t : c.Affected)
   {
+    // Quick certificate: one candidate within the bound of all three corners bounds the whole face
+    // (the distance to a triangle is convex). It is the root test of boundInputTriangle without the
+    // full distance rows; tried first on what replaces the face's witnesses, then on the patch.
+    const auto& T = InT[t];
+    double quick = Inf;
+    int quickRef = 0;
+    auto covers = [&](const Vec3& A, const Vec3& B, const Vec3& C, int ref) {
+      double m = 0;
+      for (int j = 0; j < 3; ++j)
+      {
+        m = std::max(m, distanceToTriangle(InP[T[j]], A, B, C));
+        if (m > Delta)
+          return false;
+      }
+      quick = m;
+      quickRef = ref;
+      return true;
+    };
+    auto coversBase = [&](const Cand& b) { return covers(b.A, b.B, b.C, b.Ref); };
+    bool found = false;
+    for (int w : InWit[t])
+    {
+      if (FaceStamp[w] != ringStamp)
+      {
+        auto fv = M.faceVertices(w); // unchanged face away from the patch
+        if ((found = covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w)))
+          break;
+        continue;
+      }
+      for (const auto& b : base) // the face itself, or the new triangle that keeps its id
+        if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
+        {
+          found = coversBase(b);
+          break;
+        }
+      if (found)
+        break;
+    }
+    for (size_t k = 0; k < base.size() && !found; ++k)
+      found = coversBase(base[k]);
+    if (found)
+    {
+      ++IQuick;
+      c.AffectedBound.push_back(quick);
+      c.Witnesses.push_back({ quickRef });
+      continue;
+    }
     all = base;
     for (int w : InWit[t])
       if (FaceStamp[w] != ringStamp)
@@ -1084,7 +1259,6 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
         auto fv = M.faceVertices(w);
         all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
       }
-    const auto& T = InT[t];
     const Vec3 tc = (InP[T[0]] + InP[T[1]] + InP[T[2]]) / 3.0;
     const double tr = std::sqrt(std::max({ (InP[T[0]] - tc).squaredNorm(),
       (InP[T[1]] - tc).squaredNorm(), (InP[T[2]] - tc).squaredNorm() }));
@@ -1928,6 +2102,8 @@ bool Remesher::run()
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
+    std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld\n", IQuick, ICalls, ISplits);
     last = now;
   };
   lap("setup");
