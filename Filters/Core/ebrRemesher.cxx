@@ -113,17 +113,6 @@ struct Cand
   }
 };
 
-// Keeps the candidates that can come within `reach` of some point of the sphere (center, radius):
-// the others can never be the closest within the bound, so dropping them changes no certificate.
-void pruneCandidates(const std::vector<Cand>& all, const Vec3& center, double radius, double reach,
-  std::vector<Cand>& out)
-{
-  out.clear();
-  for (const auto& c : all)
-    if ((c.Center - center).norm() <= radius + c.Radius + reach)
-      out.push_back(c);
-}
-
 struct Certificate
 {
   std::vector<double> TriBound;            // per Proposal::Tris, remesh-to-input bound
@@ -235,10 +224,16 @@ private:
     double Lower, Upper;
   };
   void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
-  mutable std::vector<RPiece> RHeap;
+  mutable std::vector<RPiece> RPool;
+  mutable std::vector<std::pair<double, int>> RHeap;
   std::vector<IPiece> IHeap;
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-    std::vector<int>& witnesses);
+    std::vector<int>& witnesses, bool sharedRows = false);
+  // Distance rows of input vertices against the candidate list of one certify() call
+  // (boundInputTriangle with sharedRows): valid while VRowStamp[v] == VRowNow.
+  std::vector<int> VRowStamp, VRowOffset;
+  std::vector<double> VRowData;
+  int VRowNow = 0, VRowBase = -1;
   double inputDistanceTo(const Vec3& x, int tri) const
   {
     const auto& t = InT[tri];
@@ -301,7 +296,7 @@ private:
   int MaxV = 0;
   bool Aborted = false;
   double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0;
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -316,6 +311,9 @@ private:
   std::vector<std::vector<uint64_t>> GridKeys; // per face, the cells it is in
   void gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
   void gridInsert(int f);
+  void gridRebuild();
+  double GridExtent = 1;
+  int GridFaces = 0;
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
@@ -423,7 +421,7 @@ bool Remesher::setUp()
         hi = hi.cwiseMax(InP[v]);
       }
     GridO = lo;
-    GridH = std::max((hi - lo).maxCoeff() / 64.0, 1e-300);
+    GridExtent = (hi - lo).maxCoeff();
   }
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
@@ -445,8 +443,7 @@ bool Remesher::setUp()
   InStamp.assign(nt, 0);
   FaceStamp.assign(M.faceCapacity(), 0);
   GridKeys.assign(M.faceCapacity(), {});
-  for (int f = 0; f < M.faceCapacity(); ++f)
-    gridInsert(f);
+  gridRebuild();
   double mn = 180;
   for (int f = 0; f < M.faceCapacity(); ++f)
     mn = std::min(mn, faceMinAngle(f));
@@ -633,6 +630,16 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
   for (int j = 0; j < 3; ++j)
     add(pc.I[j].F);
 
+  // distances of the corners to the candidates, computed once each when first needed
+  double dist[3][3];
+  for (int i = 0; i < nc; ++i)
+    for (int j = 0; j < 3; ++j)
+      dist[i][j] = pc.I[j].F == cand[i] ? pc.I[j].D : -1.0;
+  auto get = [&](int i, int j) {
+    if (dist[i][j] < 0)
+      dist[i][j] = inputDistanceTo(q[j], cand[i]);
+    return dist[i][j];
+  };
   for (int i = 0; i < nc; ++i)
   {
     // a triangle can bound the piece only if every corner can be within `upper` of it
@@ -643,7 +650,7 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
       continue;
     double m = 0;
     for (int j = 0; j < 3 && m < upper; ++j)
-      m = (pc.I[j].F == cand[i]) ? std::max(m, pc.I[j].D) : std::max(m, inputDistanceTo(q[j], cand[i]));
+      m = std::max(m, get(i, j));
     upper = std::min(upper, m);
     if (upper <= limit && upper <= enough)
       break;
@@ -671,12 +678,8 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
         Vec3 normal;
         if (!hingePlane(e0, e1, p1, InP[t2[opp]], normal))
           continue;
-        double r1[3], r2[3];
-        for (int j = 0; j < 3; ++j)
-        {
-          r1[j] = pc.I[j].F == f1 ? pc.I[j].D : inputDistanceTo(q[j], f1);
-          r2[j] = pc.I[j].F == f2 ? pc.I[j].D : inputDistanceTo(q[j], f2);
-        }
+        const double r1[3] = { get(i, 0), get(i, 1), get(i, 2) };
+        const double r2[3] = { get(k, 0), get(k, 1), get(k, 2) };
         const double b = cutBound(
           q, r1, r2, e0, normal, [&](const Vec3& x) { return inputDistanceTo(x, f1); },
           [&](const Vec3& x) { return inputDistanceTo(x, f2); }, limit);
@@ -689,10 +692,16 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
 double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
   const VInfo& ib, const VInfo& ic, double limit, double tol) const
 {
+  // best first: a heap of (upper bound, piece index into the pool)
+  auto& pool = RPool;
   auto& heap = RHeap;
+  pool.clear();
   heap.clear();
-  auto less = [](const RPiece& x, const RPiece& y) { return x.Upper < y.Upper; };
-  RPiece root;
+  auto less = [](const std::pair<double, int>& x, const std::pair<double, int>& y) {
+    return x.first < y.first;
+  };
+  pool.emplace_back();
+  RPiece& root = pool.back();
   root.Q[0] = a;
   root.Q[1] = b;
   root.Q[2] = c;
@@ -704,11 +713,11 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
   ++RCalls;
 
   double lower = root.Lower;
-  heap.push_back(root);
+  heap.emplace_back(root.Upper, 0);
   int budget = PieceBudget;
   while (true)
   {
-    const RPiece& top = heap.front();
+    const RPiece& top = pool[heap.front().second];
     if (lower > limit)
     {
       ++RViol;
@@ -722,7 +731,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
       return top.Upper;
     }
     std::pop_heap(heap.begin(), heap.end(), less);
-    RPiece pc = heap.back();
+    const RPiece pc = pool[heap.back().second];
     heap.pop_back();
     budget -= 1;
     RSplits += 1;
@@ -741,25 +750,20 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
     const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F);
-    RPiece ch[2];
-    ch[0].Q[0] = pc.Q[i0];
-    ch[0].I[0] = pc.I[i0];
-    ch[0].Q[1] = m;
-    ch[0].I[1] = im;
-    ch[0].Q[2] = pc.Q[i2];
-    ch[0].I[2] = pc.I[i2];
-    ch[1].Q[0] = m;
-    ch[1].I[0] = im;
-    ch[1].Q[1] = pc.Q[i1];
-    ch[1].I[1] = pc.I[i1];
-    ch[1].Q[2] = pc.Q[i2];
-    ch[1].I[2] = pc.I[i2];
-    for (auto& c : ch)
+    for (int k = 0; k < 2; ++k)
     {
-      c.Depth = pc.Depth + 1;
-      evalRemeshPiece(c, limit, tol);
-      lower = std::max(lower, c.Lower);
-      heap.push_back(c);
+      pool.emplace_back();
+      RPiece& ch = pool.back();
+      const int corner[3] = { k == 0 ? i0 : -1, k == 0 ? -1 : i1, i2 };
+      for (int j = 0; j < 3; ++j)
+      {
+        ch.Q[j] = corner[j] < 0 ? m : pc.Q[corner[j]];
+        ch.I[j] = corner[j] < 0 ? im : pc.I[corner[j]];
+      }
+      ch.Depth = pc.Depth + 1;
+      evalRemeshPiece(ch, limit, tol);
+      lower = std::max(lower, ch.Lower);
+      heap.emplace_back(ch.Upper, static_cast<int>(pool.size()) - 1);
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
@@ -768,8 +772,8 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
 // triangles (a subset of the remesh: distances to it can only be larger, the safe side), best first
 // as above. The witnesses are the candidates the final frontier's bounds rest on.
-double Remesher::boundInputTriangle(
-  int t, const std::vector<Cand>& cands, double limit, double tol, std::vector<int>& witnesses)
+double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
+  std::vector<int>& witnesses, bool sharedRows)
 {
   const int nc = static_cast<int>(cands.size());
   witnesses.clear();
@@ -797,6 +801,9 @@ double Remesher::boundInputTriangle(
         lb = std::max(Rows[ra * stride + 3 + i], Rows[rb * stride + 3 + i]) - half;
       else
         lb = (x - c.Center).norm() - c.Radius;
+      ++IEntries;
+      if (!(lb > limit))
+        ++IExact;
       Rows.push_back(lb > limit ? lb : distanceToTriangle(x, c.A, c.B, c.C));
     }
     return id;
@@ -897,9 +904,39 @@ double Remesher::boundInputTriangle(
   heap.clear();
   const auto& T = InT[t];
   IPiece root;
-  root.P[0] = addRow(InP[T[0]], -1, -1, 0);
-  root.P[1] = addRow(InP[T[1]], -1, -1, 0);
-  root.P[2] = addRow(InP[T[2]], -1, -1, 0);
+  for (int j = 0; j < 3; ++j)
+  {
+    const int v = T[j];
+    if (!sharedRows)
+    {
+      root.P[j] = addRow(InP[v], -1, -1, 0);
+      continue;
+    }
+    if (VRowStamp.size() != InP.size())
+    {
+      VRowStamp.assign(InP.size(), 0);
+      VRowOffset.assign(InP.size(), 0);
+    }
+    if (VRowStamp[v] != VRowNow)
+    {
+      // first use of this corner in this certify() call: compute its row and keep it
+      if (VRowBase != VRowNow)
+      {
+        VRowBase = VRowNow;
+        VRowData.clear();
+      }
+      root.P[j] = addRow(InP[v], -1, -1, 0);
+      VRowOffset[v] = static_cast<int>(VRowData.size());
+      VRowData.insert(
+        VRowData.end(), Rows.begin() + root.P[j] * stride, Rows.begin() + (root.P[j] + 1) * stride);
+      VRowStamp[v] = VRowNow;
+    }
+    else
+    {
+      root.P[j] = static_cast<int>(Rows.size() / stride);
+      Rows.insert(Rows.end(), VRowData.begin() + VRowOffset[v], VRowData.begin() + VRowOffset[v] + stride);
+    }
+  }
   root.Depth = 0;
   eval(root);
   ++ICalls;
@@ -977,6 +1014,34 @@ void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vecto
         keys.push_back((static_cast<uint64_t>(static_cast<uint32_t>(x) & 0x1fffff) << 42) |
           (static_cast<uint64_t>(static_cast<uint32_t>(y) & 0x1fffff) << 21) |
           static_cast<uint64_t>(static_cast<uint32_t>(z) & 0x1fffff));
+}
+
+// The crossing grid's cell is about two mean edge lengths of the current remesh: the simplification
+// coarsens the remesh tens of times, and a fixed cell is too fine at its end or too coarse at its
+// start. Rebuilt when the face count has halved or doubled; the grid's answers do not depend on it.
+void Remesher::gridRebuild()
+{
+  double sum = 0;
+  long long n = 0;
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    if (!M.isDeletedFace(f))
+    {
+      auto fv = M.faceVertices(f);
+      for (int k = 0; k < 3; ++k)
+        sum += (M.position(fv[(k + 1) % 3]) - M.position(fv[k])).norm();
+      n += 3;
+    }
+  const double mean = n > 0 ? sum / static_cast<double>(n) : GridExtent;
+  GridH = std::max({ 2.0 * mean, GridExtent / 8192.0, 1e-300 });
+  Grid.clear();
+  GridKeys.resize(M.faceCapacity());
+  for (int f = 0; f < M.faceCapacity(); ++f)
+  {
+    GridKeys[f].clear();
+    if (!M.isDeletedFace(f))
+      gridInsert(f);
+  }
+  GridFaces = M.numFaces();
 }
 
 void Remesher::gridInsert(int f)
@@ -1201,8 +1266,9 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
   for (const auto& t : p.Tris)
     for (int v : t.V)
       addFacesAround(v, ringStamp, base);
-  std::vector<Cand> all, cands;
+  std::vector<Cand> all;
   std::vector<int> wit;
+  bool allReady = false;
   for (int t : c.Affected)
   {
     // Quick certificate: one candidate within the bound of all three corners bounds the whole face
@@ -1243,8 +1309,6 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
       if (found)
         break;
     }
-    for (size_t k = 0; k < base.size() && !found; ++k)
-      found = coversBase(base[k]);
     if (found)
     {
       ++IQuick;
@@ -1252,18 +1316,24 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
       c.Witnesses.push_back({ quickRef });
       continue;
     }
-    all = base;
-    for (int w : InWit[t])
-      if (FaceStamp[w] != ringStamp)
-      {
-        auto fv = M.faceVertices(w);
-        all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
-      }
-    const Vec3 tc = (InP[T[0]] + InP[T[1]] + InP[T[2]]) / 3.0;
-    const double tr = std::sqrt(std::max({ (InP[T[0]] - tc).squaredNorm(),
-      (InP[T[1]] - tc).squaredNorm(), (InP[T[2]] - tc).squaredNorm() }));
-    pruneCandidates(all, tc, tr, Delta, cands);
-    double b = boundInputTriangle(t, cands, Delta, Inf, wit);
+    if (!allReady)
+    {
+      // one candidate list for all affected faces (the patch and every outside witness), so that
+      // the distance rows of their shared corners are computed once
+      all = base;
+      ++FaceStampNow;
+      for (int u : c.Affected)
+        for (int w : InWit[u])
+          if (FaceStamp[w] != ringStamp && FaceStamp[w] != FaceStampNow)
+          {
+            FaceStamp[w] = FaceStampNow;
+            auto fv = M.faceVertices(w);
+            all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
+          }
+      ++VRowNow;
+      allReady = true;
+    }
+    double b = boundInputTriangle(t, all, Delta, Inf, wit, true);
     if (b > Delta)
     {
       ++FailI2R;
@@ -1819,6 +1889,8 @@ void Remesher::simplify()
     if (keep == Invalid)
       continue;
     ++S.simplifyCollapses;
+    if (2 * M.numFaces() < GridFaces)
+      gridRebuild();
     pushEdgesAround(keep);
   }
 }
@@ -1834,6 +1906,7 @@ void Remesher::simplify()
 // iterations are capped by MaxOps anyway.
 void Remesher::anglePass()
 {
+  gridRebuild();
   for (int f = 0; f < M.faceCapacity(); ++f)
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
@@ -2103,7 +2176,7 @@ bool Remesher::run()
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
     std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld\n", IQuick, ICalls, ISplits);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld\n", IQuick, ICalls, ISplits, IEntries, IExact);
     last = now;
   };
   lap("setup");
