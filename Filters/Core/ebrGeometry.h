@@ -125,6 +125,97 @@ inline double closestOnTriangle(
   return dist * dist / n2;
 }
 
+/**
+ * A triangle prepared for many closest-point queries: the edge vectors and their dot products are
+ * computed once, so a query costs two dot products plus the Voronoi-region tests of
+ * closestOnTriangle() (same regions, same features). Degenerate triangles fall back to it.
+ */
+struct PreparedTriangle
+{
+  Vec3 A, B, C, AB, AC, N;
+  double D00 = 0, D01 = 0, D11 = 0, N2 = 0;
+  bool Degenerate = true;
+  PreparedTriangle() = default;
+  PreparedTriangle(const Vec3& a, const Vec3& b, const Vec3& c)
+    : A(a)
+    , B(b)
+    , C(c)
+    , AB(b - a)
+    , AC(c - a)
+  {
+    N = AB.cross(AC);
+    N2 = N.squaredNorm();
+    D00 = AB.squaredNorm();
+    D01 = AB.dot(AC);
+    D11 = AC.squaredNorm();
+    const double scale = std::max(D00, D11);
+    Degenerate = !(N2 > 1e-24 * scale * scale);
+  }
+  /// Squared distance from p; `out` (if given) gets the closest point, `feature` where it lies.
+  double closest(const Vec3& p, Vec3* out = nullptr, int* feature = nullptr) const
+  {
+    int dummy;
+    int& ft = feature ? *feature : dummy;
+    if (Degenerate)
+    {
+      Vec3 q;
+      const double d = closestOnTriangle(p, A, B, C, q, &ft);
+      if (out)
+        *out = q;
+      return d;
+    }
+    const Vec3 ap = p - A;
+    const double d1 = AB.dot(ap), d2 = AC.dot(ap);
+    Vec3 q;
+    if (d1 <= 0 && d2 <= 0)
+    {
+      ft = AtA;
+      q = A;
+    }
+    else
+    {
+      const double d3 = d1 - D00, d4 = d2 - D01, d5 = d1 - D01, d6 = d2 - D11;
+      const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+      if (d3 >= 0 && d4 <= d3)
+      {
+        ft = AtB;
+        q = B;
+      }
+      else if (vc <= 0 && d1 >= 0 && d3 <= 0)
+      {
+        ft = OnAB;
+        q = A + (d1 / (d1 - d3)) * AB;
+      }
+      else if (d6 >= 0 && d5 <= d6)
+      {
+        ft = AtC;
+        q = C;
+      }
+      else if (vb <= 0 && d2 >= 0 && d6 <= 0)
+      {
+        ft = OnCA;
+        q = A + (d2 / (d2 - d6)) * AC;
+      }
+      else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+      {
+        ft = OnBC;
+        q = B + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (C - B);
+      }
+      else
+      {
+        ft = Inside;
+        const double dist = N.dot(ap);
+        if (out)
+          *out = p - (dist / N2) * N;
+        return dist * dist / N2;
+      }
+    }
+    if (out)
+      *out = q;
+    return (p - q).squaredNorm();
+  }
+};
+
 inline double distanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
 {
   Vec3 q;

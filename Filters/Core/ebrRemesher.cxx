@@ -234,11 +234,8 @@ private:
   std::vector<int> VRowStamp, VRowOffset;
   std::vector<double> VRowData;
   int VRowNow = 0, VRowBase = -1;
-  double inputDistanceTo(const Vec3& x, int tri) const
-  {
-    const auto& t = InT[tri];
-    return distanceToTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]]);
-  }
+  double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
+  std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   Vec3 projectToInput(const Vec3& x, int hint) const;
 
   // ---- queues
@@ -403,6 +400,9 @@ bool Remesher::setUp()
       for (int v : InT[f])
         InVF[fill[v]++] = f;
   }
+  InTri.resize(nt);
+  for (int f = 0; f < nt; ++f)
+    InTri[f] = PreparedTriangle(InP[InT[f][0]], InP[InT[f][1]], InP[InT[f][2]]);
   InCenter.resize(nt);
   InRadius.resize(nt);
   for (int f = 0; f < nt; ++f)
@@ -516,9 +516,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
   r.D = Inf;
   int feat = Inside;
   auto eval = [&](int g, int& ft) {
-    const auto& t = InT[g];
-    Vec3 q;
-    return std::sqrt(closestOnTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]], q, &ft));
+    return std::sqrt(InTri[g].closest(x, nullptr, &ft));
   };
   for (int h : { hint, hint2, hint3 })
     if (h != Invalid && h != r.F)
