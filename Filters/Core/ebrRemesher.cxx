@@ -151,6 +151,13 @@ public:
   }
 
   bool run();
+  bool anyFaceBelowTheta() const
+  {
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f) && faceMinAngle(f) < Theta)
+        return true;
+    return false;
+  }
 
 private:
   // ---- phases
@@ -281,7 +288,10 @@ private:
   std::vector<double> SplitFloor;
   std::vector<int> SplitCause;
   std::vector<int> Generation; // 0 for input vertices, 1 + the older parent's for split vertices
-  static constexpr int MaxGeneration = 6;
+  // Split depth allowed now: 6 generations, raised by 4 for each escalation round (run()).
+  int MaxGeneration = 6;
+  int RoundMaxV = std::numeric_limits<int>::max(); // vertex budget of an escalation round
+  static constexpr int EscalationRounds = 2;
   bool protectedBySplit(int v) const
   {
     if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
@@ -1730,6 +1740,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
     S.hitVertexCap = true;
     return false;
   }
+  if (M.numVertices() >= RoundMaxV)
+    return false; // the escalation round's budget (run())
   // Refinement depth: a split vertex is one generation younger than the edge it splits. Bisection
   // alone does not raise angles, so past a few generations more splits only feed a runaway
   // refinement (seen at 40 degrees); the depth bound makes splits finite wherever they happen.
@@ -2201,6 +2213,32 @@ bool Remesher::run()
   lap("final");
   extract();
   lap("extract");
+  // Escalation: where faces are left below theta and the split depth refused a split, the angle pass
+  // runs again with 4 more generations allowed, fresh treatment counts and a budget of new vertices
+  // (on the CAD corners of fandisk or max planck a sliver can need one or two more levels than
+  // elsewhere). At most EscalationRounds rounds, each a terminating angle pass. The result is kept
+  // only if its smallest angle is larger; otherwise the mesh from before is returned.
+  if (!Aborted && !S.reachedMinAngle && S.hitRefinementDepth && !S.hitVertexCap && !S.hitOperationCap)
+  {
+    const Result before = Res;
+    const int start = M.numVertices();
+    RoundMaxV = start + std::max(200, start / 4);
+    for (int round = 0; round < EscalationRounds && !Aborted && anyFaceBelowTheta() &&
+         M.numVertices() < RoundMaxV && !S.hitOperationCap;
+         ++round)
+    {
+      MaxGeneration += 4;
+      std::fill(Treated.begin(), Treated.end(), 0);
+      anglePass();
+    }
+    if (!Aborted && Opt.finalRelocation)
+      finalRelocation();
+    S.facesBelowMinAngle = 0;
+    extract();
+    lap("escalation");
+    if (Aborted || !(S.outputMinAngle > before.stats.outputMinAngle))
+      Res = before;
+  }
   if (S.hitVertexCap)
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
   if (S.hitOperationCap)

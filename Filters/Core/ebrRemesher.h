@@ -124,7 +124,7 @@ struct Stats
   long long finalRelocations = 0, failedFaces = 0, iterations = 0;
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
-  bool hitRefinementDepth = false; ///< a split was refused: 6 generations of splits at one place
+  bool hitRefinementDepth = false; ///< a split was refused: too many generations of splits at one place (6, up to 14 after escalation)
   bool hitTreatmentCap = false;    ///< a face was left after 16 treatments that did not last
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
