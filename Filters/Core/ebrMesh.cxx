@@ -124,8 +124,9 @@ Mesh::BuildReport Mesh::fromTriangles(
     return rep;
   }
 
-  // 3. Consistent orientation, breadth first from the lowest unvisited face of each component.
-  //    An edge whose two faces cannot agree becomes a seam (only on non-orientable surfaces).
+  // 3. Consistent orientation, breadth first from the lowest unvisited face of each component, then
+  //    the majority's orientation (ties: the seed's). An edge whose two faces cannot agree becomes a
+  //    seam (only on non-orientable surfaces).
   std::vector<int8_t> flipped(nf, -1);
   auto directed = [&](int f, int k, int& a, int& b) {
     a = tris[f][k];
@@ -161,6 +162,14 @@ Mesh::BuildReport Mesh::fromTriangles(
         }
       }
     }
+    // Keep the orientation most faces of the component already have: the seed face alone must not
+    // turn a surface inside out. Reversing a whole component keeps it consistent.
+    size_t reversed = 0;
+    for (int f : queue)
+      reversed += flipped[f] == 1 ? 1 : 0;
+    if (2 * reversed > queue.size())
+      for (int f : queue)
+        flipped[f] = static_cast<int8_t>(1 - flipped[f]);
   }
   for (int f = 0; f < nf; ++f)
   {

@@ -53,7 +53,8 @@ public:
 
   /**
    * Builds the mesh from an indexed triangle list. Faces are re-oriented consistently per component
-   * (breadth first from the lowest face id). Where that is impossible (a non-orientable surface) the
+   * (breadth first from the lowest face id), keeping the orientation most of its faces have (the
+   * lowest face's on a tie). Where that is impossible (a non-orientable surface) the
    * offending edges become "seams": the surface is cut there, the vertices on the cut are duplicated and
    * marked locked, and `originalVertex()` maps every copy back to its input id so the output can be
    * glued back together. Non-manifold edges or vertices make the build fail.

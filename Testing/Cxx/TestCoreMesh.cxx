@@ -90,6 +90,29 @@ TEST_CASE(ReorientsInconsistentFaces)
   CHECK(m.validate().empty());
 }
 
+TEST_CASE(ReorientationKeepsTheMajorityOrientation)
+{
+  // only face 0, the seed of the breadth-first pass, is reversed: the other seven faces decide
+  const Soup ref = octahedron();
+  Soup s = ref;
+  std::swap(s.T[0][1], s.T[0][2]);
+  Mesh m;
+  auto rep = m.fromTriangles(s.P, s.T);
+  CHECK(rep.ok);
+  CHECK(rep.reorientedFaces == 1);
+  CHECK(m.validate().empty());
+  bool asReference = true;
+  for (int f = 0; f < m.faceCapacity(); ++f)
+  {
+    const auto v = m.faceVertices(f);
+    bool rotation = false;
+    for (int k = 0; k < 3; ++k)
+      rotation |= v[0] == ref.T[f][k] && v[1] == ref.T[f][(k + 1) % 3] && v[2] == ref.T[f][(k + 2) % 3];
+    asReference &= rotation;
+  }
+  CHECK_MSG(asReference, "a face does not have the orientation of the majority");
+}
+
 TEST_CASE(NonOrientableSurfaceGetsALockedSeam)
 {
   Soup s = moebius(12);
