@@ -1994,7 +1994,19 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
     res.stats.reachedMinAngle = true;
     return res;
   }
-  Remesher r(points, tris, query, options, res);
+  // An input whose every angle is already at least theta needs no change: the angle pass finds no
+  // work, and the simplification and final relocation, which would change the whole surface, are
+  // skipped, so the output is the input (validated, consistently oriented, unused points left out).
+  Options opt = options;
+  bool perfect = true;
+  for (size_t i = 0; perfect && i < tris.size(); ++i)
+    perfect = minAngle(points[tris[i][0]], points[tris[i][1]], points[tris[i][2]]) >= opt.minAngle;
+  if (perfect)
+  {
+    opt.initialSimplification = false;
+    opt.finalRelocation = false;
+  }
+  Remesher r(points, tris, query, opt, res);
   res.ok = r.run();
   return res;
 }

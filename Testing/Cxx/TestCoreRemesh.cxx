@@ -210,6 +210,33 @@ TEST_CASE(PerfectMeshIsLeftAlone)
   CHECK(r.stats.collapses + r.stats.splits + r.stats.flips + r.stats.relocations == 0);
 }
 
+TEST_CASE(PerfectMeshIsLeftAloneWhateverThePhases)
+{
+  // simplification and final relocation are on, but no angle is below theta: nothing may change
+  Soup s = octahedron();
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.maxError = 0.05;
+  auto r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK(r.ok);
+  CHECK(r.points == s.P);
+  CHECK(r.triangles == s.T);
+  CHECK(r.stats.simplifyCollapses + r.stats.finalRelocations == 0);
+  // theta = 0: every mesh is perfect, also one with needles
+  Soup u = uvSphere(12, 8);
+  ebr::BruteForceQuery qu(u.P, u.T);
+  opt.minAngle = 0;
+  opt.maxError = 0.01 * diagonal(u.P);
+  r = ebr::remesh(u.P, u.T, qu, opt);
+  CHECK(r.ok);
+  CHECK(r.points == u.P);
+  CHECK(r.triangles == u.T);
+  // one angle below theta: the phases run as asked (the simplification removes vertices)
+  opt.minAngle = 30;
+  r = ebr::remesh(u.P, u.T, qu, opt);
+  CHECK(r.ok && r.stats.simplifyCollapses > 0);
+}
+
 TEST_CASE(InvalidOptionsAndEmptyInput)
 {
   Soup s = octahedron();
