@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // vtkErrorBoundedRemesh: a thin adapter around the VTK-free core in Core/ (namespace ebr).
-//  1. Validate the input: finite coordinates; collect triangles (polygons and strips triangulated,
-//     vertices and lines dropped, triangles that repeat a point dropped), with warnings.
-//  2. Build a vtkStaticCellLocator once on those triangles; it answers every closest-point query.
-//  3. Run ebr::remesh() with the options mapped from the properties; progress and abort are forwarded.
-//  4. Write the remeshed triangles, the MinimumAngle and ApproximationError cell arrays and the run
-//     summary as field data.
+//  1. Check the parameters, collect the surface triangles (polygons and strips triangulated,
+//     vertices and lines dropped; each triangle remembers its input cell and input point ids) and
+//     check that the points they use are finite.
+//  2. Clean: weld points with identical coordinates, drop triangles that repeat a point or repeat
+//     another triangle, with warnings.
+//  3. Recentre on the surface's bounding box (the core then works in local coordinates, so a surface
+//     far from the origin keeps its precision) and build a vtkStaticCellLocator once on the
+//     triangles; it answers every closest-point query.
+//  4. Run ebr::remesh() with the options mapped from the properties; progress and abort are forwarded.
+//  5. Write the remeshed triangles (centre added back), carry the input's arrays over (closest point
+//     on the input), write the MinimumAngle and ApproximationError cell arrays and the run summary.
+// The input is only read (no InitTraversal on its cell arrays), so it is never modified.
 #include "vtkErrorBoundedRemesh.h"
 
 #include "ebrRemesher.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -22,15 +29,21 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkTriangleStrip.h"
 #include "vtkVersionMacros.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkErrorBoundedRemesh);
 
@@ -72,6 +85,15 @@ public:
     triangle = static_cast<int>(cell);
     return true;
   }
+  /// Closest point cp on the surface to x, and the triangle it lies on.
+  vtkIdType nearest(const double x[3], double cp[3]) const
+  {
+    vtkIdType cell = -1;
+    int sub;
+    double dist2;
+    this->Locator->FindClosestPoint(x, cp, this->Cell, cell, sub, dist2);
+    return cell;
+  }
 
 private:
   vtkNew<vtkStaticCellLocator> Locator;
@@ -86,6 +108,163 @@ void addFieldValue(vtkFieldData* fd, const char* name, double v)
   a->SetNumberOfTuples(1);
   a->SetValue(0, v);
   fd->AddArray(a);
+}
+
+// The surface handed to the core: triangles in the core's point ids (after welding), and for each the
+// input cell it comes from and its input point ids (before welding), for carrying the arrays.
+struct Surface
+{
+  std::vector<std::array<int, 3>> Tris;
+  std::vector<std::array<vtkIdType, 3>> InputIds;
+  std::vector<vtkIdType> InputCell;
+  void add(vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    this->Tris.push_back({ static_cast<int>(a), static_cast<int>(b), static_cast<int>(c) });
+    this->InputIds.push_back({ a, b, c });
+    this->InputCell.push_back(cell);
+  }
+  // keeps the triangles whose flag is set, in order
+  void keep(const std::vector<char>& flag)
+  {
+    size_t w = 0;
+    for (size_t i = 0; i < this->Tris.size(); ++i)
+      if (flag[i])
+      {
+        this->Tris[w] = this->Tris[i];
+        this->InputIds[w] = this->InputIds[i];
+        this->InputCell[w] = this->InputCell[i];
+        ++w;
+      }
+    this->Tris.resize(w);
+    this->InputIds.resize(w);
+    this->InputCell.resize(w);
+  }
+};
+
+// Barycentric weights of p (a point on or very near triangle a, b, c), clamped to the triangle. A
+// triangle without area gets the weights of the closest point on its longest edge.
+void triangleWeights(
+  const double p[3], const double a[3], const double b[3], const double c[3], double w[3])
+{
+  double e0[3], e1[3], d[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    e0[k] = b[k] - a[k];
+    e1[k] = c[k] - a[k];
+    d[k] = p[k] - a[k];
+  }
+  auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1);
+  const double den = d00 * d11 - d01 * d01; // |e0 x e1|^2
+  if (den > 1e-12 * d00 * d11)
+  {
+    const double d20 = dot(d, e0), d21 = dot(d, e1);
+    w[1] = std::max(0.0, (d11 * d20 - d01 * d21) / den);
+    w[2] = std::max(0.0, (d00 * d21 - d01 * d20) / den);
+    w[0] = std::max(0.0, 1.0 - w[1] - w[2]);
+    const double sum = w[0] + w[1] + w[2];
+    for (int k = 0; k < 3; ++k)
+      w[k] /= sum;
+    return;
+  }
+  const double* q[3] = { a, b, c };
+  int i = 0;
+  double longest = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    double e[3] = { q[(k + 1) % 3][0] - q[k][0], q[(k + 1) % 3][1] - q[k][1], q[(k + 1) % 3][2] - q[k][2] };
+    if (dot(e, e) > longest)
+    {
+      longest = dot(e, e);
+      i = k;
+    }
+  }
+  const int j = (i + 1) % 3;
+  double e[3] = { q[j][0] - q[i][0], q[j][1] - q[i][1], q[j][2] - q[i][2] };
+  double f[3] = { p[0] - q[i][0], p[1] - q[i][1], p[2] - q[i][2] };
+  const double t = longest > 0 ? std::clamp(dot(f, e) / longest, 0.0, 1.0) : 0.0;
+  w[i] = 1.0 - t;
+  w[j] = t;
+  w[3 - i - j] = 0.0;
+}
+
+// Copies into `out` the arrays of `in` that can be carried (shared, not copied), with their attribute
+// roles. Arrays named in `reserved` are the filter's own (listed in `replaced`); the others that
+// cannot be carried are listed, with the reason, in `skipped`.
+void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
+  const std::set<std::string>& reserved, vtkDataSetAttributes* out, std::vector<std::string>& skipped,
+  std::vector<std::string>& replaced)
+{
+  const char* kind = interpolated ? "point" : "cell";
+  for (int i = 0; i < in->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = in->GetAbstractArray(i);
+    if (!a)
+      continue;
+    const std::string name = a->GetName() ? a->GetName() : "(unnamed)";
+    if (reserved.count(name))
+    {
+      replaced.push_back(std::string(kind) + " array " + name);
+      continue;
+    }
+    std::ostringstream why;
+    if (a->GetNumberOfTuples() != tuples)
+      why << a->GetNumberOfTuples() << " tuples for " << tuples << " " << kind << "s";
+    else if (interpolated && !vtkDataArray::SafeDownCast(a))
+      why << "a " << a->GetClassName() << " cannot be interpolated";
+    else if (name == vtkDataSetAttributes::GhostArrayName())
+      why << "ghost flags do not survive remeshing";
+    if (!why.str().empty())
+    {
+      skipped.push_back(std::string(kind) + " array " + name + " (" + why.str() + ")");
+      continue;
+    }
+    const int at = out->AddArray(a);
+    for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
+      if (in->GetAbstractAttribute(role) == a)
+        out->SetActiveAttribute(at, role);
+  }
+}
+
+// Names the arrays of `from` that `to` did not allocate (VTK does not interpolate or copy some
+// attributes, e.g. global ids).
+void notAllocated(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const char* kind,
+  std::vector<std::string>& skipped)
+{
+  for (int i = 0; i < from->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = from->GetAbstractArray(i);
+    if (!a || !a->GetName() || to->GetAbstractArray(a->GetName()))
+      continue;
+    const int role = from->IsArrayAnAttribute(i);
+    skipped.push_back(std::string(kind) + " array " + a->GetName() + " (VTK does not carry " +
+      (role >= 0 ? std::string(vtkDataSetAttributes::GetAttributeTypeAsString(role)) + " attributes"
+                 : std::string("it")) +
+      ")");
+  }
+}
+
+std::string joined(const std::vector<std::string>& v)
+{
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i)
+    s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+// The core names its caps after its options; the user knows them as properties.
+std::string withPropertyNames(std::string w)
+{
+  const std::pair<const char*, const char*> names[] = { { "Options::maxVertices",
+                                                          "MaximumNumberOfVertices" },
+    { "Options::maxOperations", "MaximumNumberOfIterations" } };
+  for (const auto& n : names)
+  {
+    const auto at = w.find(n.first);
+    if (at != std::string::npos)
+      w.replace(at, std::string(n.first).size(), n.second);
+  }
+  return w;
 }
 
 bool abortRequested(vtkAlgorithm* self)
@@ -118,125 +297,250 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   output->Initialize();
 
-  // 1. input validation and triangles
-  const vtkIdType np = input->GetNumberOfPoints();
-  std::vector<ebr::Vec3> pts(static_cast<size_t>(np));
-  vtkIdType badPoints = 0, badExample = -1;
-  for (vtkIdType i = 0; i < np; ++i)
+  // 1. parameters, surface triangles, finite coordinates
+  if (!std::isfinite(this->MinimumAngle) || !std::isfinite(this->SimplificationAngleGuard))
   {
-    double x[3];
-    input->GetPoint(i, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      if (badPoints++ == 0)
-        badExample = i;
-    }
-    pts[i] = ebr::Vec3(x[0], x[1], x[2]);
-  }
-  if (badPoints > 0)
-  {
-    vtkErrorMacro(<< badPoints << " point(s) have NaN or infinite coordinates, e.g. point "
-                  << badExample << "; remove or fix them before remeshing.");
+    vtkErrorMacro(<< "MinimumAngle (" << this->MinimumAngle << ") and SimplificationAngleGuard ("
+                  << this->SimplificationAngleGuard << ") must be numbers in [0, 59] degrees.");
     return 0;
   }
-  if (input->GetNumberOfVerts() > 0 || input->GetNumberOfLines() > 0)
+  const vtkIdType np = input->GetNumberOfPoints();
+  const vtkIdType nVerts = input->GetNumberOfVerts(), nLines = input->GetNumberOfLines();
+  const vtkIdType nPolys = input->GetNumberOfPolys(), nStrips = input->GetNumberOfStrips();
+  if (nVerts > 0 || nLines > 0)
   {
-    vtkWarningMacro(<< "Dropped " << input->GetNumberOfVerts() << " vertex cell(s) and "
-                    << input->GetNumberOfLines() << " line cell(s): only surfaces are remeshed.");
+    vtkWarningMacro(<< "Dropped " << nVerts << " vertex cell(s) and " << nLines
+                    << " line cell(s): only surfaces are remeshed.");
   }
-  std::vector<std::array<int, 3>> tris;
-  tris.reserve(static_cast<size_t>(input->GetNumberOfPolys()));
-  vtkIdType polygons = 0;
+  Surface surf;
+  surf.Tris.reserve(static_cast<size_t>(nPolys));
+  vtkIdType polygons = 0, shortPolys = 0, badIds = 0, badIdExample = -1;
   {
-    vtkNew<vtkIdList> ids, local;
+    // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
+    auto validIds = [&](vtkIdType n, const vtkIdType* ids) {
+      for (vtkIdType k = 0; k < n; ++k)
+        if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
+        {
+          if (badIds++ == 0)
+            badIdExample = ids[k];
+          return false;
+        }
+      return true;
+    };
+    vtkNew<vtkIdList> local;
     vtkNew<vtkPolygon> polygon;
-    auto polys = input->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(ids);)
+    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+    vtkIdType cell = nVerts + nLines;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
     {
-      const vtkIdType n = ids->GetNumberOfIds();
-      if (n < 3)
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (!validIds(n, ids))
         continue;
+      if (n < 3)
+      {
+        ++shortPolys;
+        continue;
+      }
       if (n == 3)
       {
-        tris.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
-          static_cast<int>(ids->GetId(2)) });
+        surf.add(cell, ids[0], ids[1], ids[2]);
         continue;
       }
       ++polygons;
-      polygon->Initialize(static_cast<int>(n), ids->GetPointer(0), input->GetPoints());
+      polygon->Initialize(static_cast<int>(n), ids, input->GetPoints());
       local->Reset();
       if (!polygon->Triangulate(local) || local->GetNumberOfIds() < 3)
       {
         // fall back to a fan; bad shapes are the angle pass's business
         for (vtkIdType k = 1; k + 1 < n; ++k)
-          tris.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(k)),
-            static_cast<int>(ids->GetId(k + 1)) });
+          surf.add(cell, ids[0], ids[k], ids[k + 1]);
         continue;
       }
       for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
-        tris.push_back({ static_cast<int>(ids->GetId(local->GetId(k))),
-          static_cast<int>(ids->GetId(local->GetId(k + 1))),
-          static_cast<int>(ids->GetId(local->GetId(k + 2))) });
+        surf.add(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
     }
-    if (input->GetNumberOfStrips() > 0)
+    auto st = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+    cell = nVerts + nLines + nPolys;
+    for (st->GoToFirstCell(); !st->IsDoneWithTraversal(); st->GoToNextCell(), ++cell)
     {
-      vtkNew<vtkCellArray> stripTris;
-      auto strips = input->GetStrips();
-      for (strips->InitTraversal(); strips->GetNextCell(ids);)
-        vtkTriangleStrip::DecomposeStrip(
-          static_cast<int>(ids->GetNumberOfIds()), ids->GetPointer(0), stripTris);
-      for (stripTris->InitTraversal(); stripTris->GetNextCell(ids);)
-        tris.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
-          static_cast<int>(ids->GetId(2)) });
+      vtkIdType n;
+      const vtkIdType* ids;
+      st->GetCurrentCell(n, ids);
+      if (!validIds(n, ids))
+        continue;
+      // every other triangle of a strip turns the other way round
+      for (vtkIdType k = 0; k + 2 < n; ++k)
+        if (k % 2 == 0)
+          surf.add(cell, ids[k], ids[k + 1], ids[k + 2]);
+        else
+          surf.add(cell, ids[k + 1], ids[k], ids[k + 2]);
     }
   }
-  if (polygons > 0 || input->GetNumberOfStrips() > 0)
+  if (badIds > 0)
   {
-    vtkDebugMacro(<< "Triangulated " << polygons << " polygon(s) and " << input->GetNumberOfStrips()
-                  << " strip(s).");
+    vtkErrorMacro(<< badIds << " cell(s) use points that do not exist, e.g. point " << badIdExample
+                  << " (the input has " << np << " points).");
+    return 0;
   }
-  const int repeated = ebr::dropRepeatedVertexFaces(tris);
-  if (repeated > 0)
+  if (shortPolys > 0)
   {
-    vtkWarningMacro(<< "Dropped " << repeated << " triangle(s) that repeat a point (no area).");
+    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) with fewer than three points.");
   }
-  if (tris.empty())
+  if (polygons > 0 || nStrips > 0)
+  {
+    vtkDebugMacro(<< "Triangulated " << polygons << " polygon(s) and " << nStrips << " strip(s).");
+  }
+  std::vector<ebr::Vec3> pts(static_cast<size_t>(np), ebr::Vec3::Zero());
+  std::vector<char> used(static_cast<size_t>(np), 0);
+  for (const auto& t : surf.Tris)
+    for (int v : t)
+      used[v] = 1;
+  {
+    vtkIdType badPoints = 0, badExample = -1;
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      if (!used[i])
+        continue; // not surface: ignored, whatever its coordinates
+      double x[3];
+      input->GetPoint(i, x);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        if (badPoints++ == 0)
+          badExample = i;
+      }
+      pts[i] = ebr::Vec3(x[0], x[1], x[2]);
+    }
+    if (badPoints > 0)
+    {
+      vtkErrorMacro(<< badPoints << " point(s) of the surface have NaN or infinite coordinates, e.g. point "
+                    << badExample << "; remove or fix them before remeshing.");
+      return 0;
+    }
+  }
+
+  // 2. weld exact duplicates (lowest id kept), then drop triangles that repeat a point or a triangle
+  vtkIdType welded = 0;
+  if (this->WeldDuplicatePoints)
+  {
+    std::vector<int> order;
+    for (vtkIdType i = 0; i < np; ++i)
+      if (used[i])
+        order.push_back(static_cast<int>(i));
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      const ebr::Vec3 &p = pts[a], &q = pts[b];
+      if (p[0] != q[0])
+        return p[0] < q[0];
+      if (p[1] != q[1])
+        return p[1] < q[1];
+      if (p[2] != q[2])
+        return p[2] < q[2];
+      return a < b;
+    });
+    std::vector<int> rep(static_cast<size_t>(np));
+    std::iota(rep.begin(), rep.end(), 0);
+    for (size_t i = 1; i < order.size(); ++i)
+      if (pts[order[i]] == pts[order[i - 1]])
+      {
+        rep[order[i]] = rep[order[i - 1]];
+        used[order[i]] = 0;
+        ++welded;
+      }
+    for (auto& t : surf.Tris)
+      for (int& v : t)
+        v = rep[v];
+  }
+  {
+    std::vector<char> keep(surf.Tris.size(), 1);
+    size_t repeated = 0, duplicates = 0;
+    std::vector<std::pair<std::array<int, 3>, size_t>> keys;
+    keys.reserve(surf.Tris.size());
+    for (size_t i = 0; i < surf.Tris.size(); ++i)
+    {
+      auto t = surf.Tris[i];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      {
+        keep[i] = 0;
+        ++repeated;
+        continue;
+      }
+      std::sort(t.begin(), t.end());
+      keys.emplace_back(t, i);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (size_t i = 1; i < keys.size(); ++i)
+      if (keys[i].first == keys[i - 1].first)
+      {
+        keep[keys[i].second] = 0; // the earliest of equal triangles stays
+        ++duplicates;
+      }
+    surf.keep(keep);
+    if (repeated > 0)
+    {
+      vtkWarningMacro(<< "Dropped " << repeated << " triangle(s) that repeat a point (no area"
+                      << (welded > 0 ? ", after welding duplicate points" : "") << ").");
+    }
+    if (duplicates > 0)
+    {
+      vtkWarningMacro(<< "Dropped " << duplicates
+                      << " duplicate triangle(s): the same three points as an earlier triangle.");
+    }
+  }
+  if (surf.Tris.empty())
   {
     // empty input: empty output, no error
     this->ReachedMinimumAngle = true;
     return 1;
   }
+  std::fill(used.begin(), used.end(), 0);
+  for (const auto& t : surf.Tris)
+    for (int v : t)
+      used[v] = 1;
 
-  // bounding box of the points the triangles use
+  // 3. bounding box, bound, local coordinates, locator
   double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (const auto& t : tris)
-    for (int v : t)
+  for (vtkIdType i = 0; i < np; ++i)
+    if (used[i])
       for (int k = 0; k < 3; ++k)
       {
-        lo[k] = std::min(lo[k], pts[v][k]);
-        hi[k] = std::max(hi[k], pts[v][k]);
+        lo[k] = std::min(lo[k], pts[i][k]);
+        hi[k] = std::max(hi[k], pts[i][k]);
       }
   const double diag =
     std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  if (!(diag > 0))
+  {
+    vtkErrorMacro(<< "All points of the surface coincide (" << surf.Tris.size()
+                  << " triangle(s) without extent); there is nothing to remesh.");
+    return 0;
+  }
   const double delta = this->HausdorffDistanceMode == ABSOLUTE_DISTANCE
     ? this->MaximumHausdorffDistance
     : this->MaximumHausdorffDistance * diag;
   if (!(delta > 0) || !std::isfinite(delta))
   {
-    vtkErrorMacro(<< "The error bound must be positive (MaximumHausdorffDistance = "
-                  << this->MaximumHausdorffDistance << ", bounding-box diagonal " << diag << ").");
+    vtkErrorMacro(<< "The error bound must be positive and finite (MaximumHausdorffDistance = "
+                  << this->MaximumHausdorffDistance << ", "
+                  << (this->HausdorffDistanceMode == ABSOLUTE_DISTANCE ? "absolute"
+                                                                       : "relative to the diagonal")
+                  << ", bounding-box diagonal " << diag << ").");
     return 0;
   }
   this->AbsoluteErrorBound = delta;
-
-  // 2. the locator on the input triangles, in the order the core sees them
+  // The centre is a midpoint of floating-point numbers of the box, so p - centre is exact for the
+  // points near it, and scaling the input by a power of two scales it exactly.
+  const ebr::Vec3 centre(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
+  for (vtkIdType i = 0; i < np; ++i)
+    pts[i] = used[i] ? ebr::Vec3(pts[i] - centre) : ebr::Vec3::Zero();
   vtkNew<vtkPolyData> surface;
   {
     vtkNew<vtkCellArray> cells;
-    cells->AllocateExact(static_cast<vtkIdType>(tris.size()), 3 * static_cast<vtkIdType>(tris.size()));
-    for (const auto& t : tris)
+    cells->AllocateExact(
+      static_cast<vtkIdType>(surf.Tris.size()), 3 * static_cast<vtkIdType>(surf.Tris.size()));
+    for (const auto& t : surf.Tris)
     {
       const vtkIdType c[3] = { t[0], t[1], t[2] };
       cells->InsertNextCell(3, c);
@@ -251,7 +555,7 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   LocatorQuery query(surface, 4.0 * delta);
 
-  // 3. the core
+  // 4. the core
   ebr::Options opt;
   opt.minAngle = this->MinimumAngle;
   opt.maxError = delta;
@@ -266,26 +570,34 @@ int vtkErrorBoundedRemesh::RequestData(
     this->UpdateProgress(f);
     return !abortRequested(this);
   };
-  ebr::Result res = ebr::remesh(pts, tris, query, opt);
+  ebr::Result res = ebr::remesh(pts, surf.Tris, query, opt);
   if (!res.ok)
   {
-    vtkErrorMacro(<< "Cannot remesh this input: " << res.message << ".");
+    std::ostringstream hint;
+    if (welded > 0 && res.message.find("non-manifold") != std::string::npos)
+      hint << " (after welding " << welded
+           << " duplicate point(s); WeldDuplicatePoints off keeps coincident points apart)";
+    vtkErrorMacro(<< "Cannot remesh this input: " << res.message << hint.str() << ".");
     return 0;
   }
   for (const auto& w : res.warnings)
   {
-    vtkWarningMacro(<< w << ".");
+    vtkWarningMacro(<< withPropertyNames(w) << ".");
   }
 
-  // 4. output
+  // 5. output: points (centre added back), triangles, carried arrays, own arrays, summary
+  const vtkIdType nOutPts = static_cast<vtkIdType>(res.points.size());
+  const vtkIdType nOutTris = static_cast<vtkIdType>(res.triangles.size());
   vtkNew<vtkPoints> outPts;
   outPts->SetDataTypeToDouble();
-  outPts->SetNumberOfPoints(static_cast<vtkIdType>(res.points.size()));
-  for (size_t i = 0; i < res.points.size(); ++i)
-    outPts->SetPoint(static_cast<vtkIdType>(i), res.points[i].data());
+  outPts->SetNumberOfPoints(nOutPts);
+  for (vtkIdType i = 0; i < nOutPts; ++i)
+  {
+    const ebr::Vec3 x = res.points[i] + centre;
+    outPts->SetPoint(i, x.data());
+  }
   vtkNew<vtkCellArray> outCells;
-  outCells->AllocateExact(
-    static_cast<vtkIdType>(res.triangles.size()), 3 * static_cast<vtkIdType>(res.triangles.size()));
+  outCells->AllocateExact(nOutTris, 3 * nOutTris);
   for (const auto& t : res.triangles)
   {
     const vtkIdType c[3] = { t[0], t[1], t[2] };
@@ -293,36 +605,101 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   output->SetPoints(outPts);
   output->SetPolys(outCells);
+
+  const char* summaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
+    "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
+    "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
+    "Flips", "FacesBelowMinimumAngle", "ElapsedSeconds" };
+  if (this->PassInputArrays)
+  {
+    std::vector<std::string> skipped, replaced;
+    // point data: interpolated at the closest point on the input triangle, in its input point ids
+    vtkNew<vtkPointData> fromPD;
+    selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
+    if (fromPD->GetNumberOfArrays() > 0)
+    {
+      vtkPointData* outPD = output->GetPointData();
+      outPD->InterpolateAllocate(fromPD, nOutPts);
+      vtkNew<vtkIdList> ids;
+      ids->SetNumberOfIds(3);
+      for (vtkIdType i = 0; i < nOutPts; ++i)
+      {
+        double x[3] = { res.points[i][0], res.points[i][1], res.points[i][2] }, cp[3], w[3];
+        const vtkIdType t = query.nearest(x, cp);
+        const auto& tri = surf.Tris[t];
+        triangleWeights(cp, pts[tri[0]].data(), pts[tri[1]].data(), pts[tri[2]].data(), w);
+        for (int k = 0; k < 3; ++k)
+          ids->SetId(k, surf.InputIds[t][k]);
+        outPD->InterpolatePoint(fromPD, i, ids, w);
+      }
+      notAllocated(fromPD, outPD, "point", skipped);
+    }
+    // cell data: copied from the input cell whose triangle is closest to the centroid
+    vtkNew<vtkCellData> fromCD;
+    selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
+      { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
+    if (fromCD->GetNumberOfArrays() > 0)
+    {
+      vtkCellData* outCD = output->GetCellData();
+      outCD->CopyAllocate(fromCD, nOutTris);
+      for (vtkIdType c = 0; c < nOutTris; ++c)
+      {
+        const auto& t = res.triangles[c];
+        const ebr::Vec3 g = (res.points[t[0]] + res.points[t[1]] + res.points[t[2]]) / 3.0;
+        double x[3] = { g[0], g[1], g[2] }, cp[3];
+        outCD->CopyData(fromCD, surf.InputCell[query.nearest(x, cp)], c);
+      }
+      notAllocated(fromCD, outCD, "cell", skipped);
+    }
+    // field data: copied, the summary replaces arrays of the same name
+    const std::set<std::string> summary(std::begin(summaryNames), std::end(summaryNames));
+    vtkFieldData* inFD = input->GetFieldData();
+    for (int i = 0; inFD && i < inFD->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* a = inFD->GetAbstractArray(i);
+      if (!a)
+        continue;
+      if (a->GetName() && summary.count(a->GetName()))
+        replaced.push_back(std::string("field array ") + a->GetName());
+      else
+        output->GetFieldData()->AddArray(a);
+    }
+    if (!skipped.empty())
+    {
+      vtkWarningMacro(<< "Input arrays not carried to the output: " << joined(skipped) << ".");
+    }
+    if (!replaced.empty())
+    {
+      vtkWarningMacro(<< "Input arrays replaced by the filter's own of the same name: "
+                      << joined(replaced) << ".");
+    }
+  }
+
   vtkNew<vtkDoubleArray> angles, errors;
   angles->SetName(MinimumAngleArrayName());
   errors->SetName(ApproximationErrorArrayName());
-  angles->SetNumberOfTuples(static_cast<vtkIdType>(res.triangles.size()));
-  errors->SetNumberOfTuples(static_cast<vtkIdType>(res.triangles.size()));
-  for (size_t i = 0; i < res.triangles.size(); ++i)
+  angles->SetNumberOfTuples(nOutTris);
+  errors->SetNumberOfTuples(nOutTris);
+  for (vtkIdType i = 0; i < nOutTris; ++i)
   {
-    angles->SetValue(static_cast<vtkIdType>(i), res.faceMinAngle[i]);
-    errors->SetValue(static_cast<vtkIdType>(i), res.faceError[i]);
+    angles->SetValue(i, res.faceMinAngle[i]);
+    errors->SetValue(i, res.faceError[i]);
   }
   output->GetCellData()->AddArray(angles);
   output->GetCellData()->AddArray(errors);
   output->GetCellData()->SetActiveScalars(MinimumAngleArrayName());
 
   const ebr::Stats& s = res.stats;
-  vtkFieldData* fd = output->GetFieldData();
-  addFieldValue(fd, "MinimumAngleTarget", this->MinimumAngle);
-  addFieldValue(fd, "HausdorffDistanceBound", delta);
-  addFieldValue(fd, "AchievedMinimumAngle", s.outputMinAngle);
-  addFieldValue(fd, "AchievedMaximumError", s.maxError);
-  addFieldValue(fd, "InputMinimumAngle", s.inputMinAngle);
-  addFieldValue(fd, "InputVertices", s.inputVertices);
-  addFieldValue(fd, "OutputVertices", s.outputVertices);
-  addFieldValue(fd, "SimplificationCollapses", static_cast<double>(s.simplifyCollapses));
-  addFieldValue(fd, "Collapses", static_cast<double>(s.collapses));
-  addFieldValue(fd, "Relocations", static_cast<double>(s.relocations + s.finalRelocations));
-  addFieldValue(fd, "Splits", static_cast<double>(s.splits));
-  addFieldValue(fd, "Flips", static_cast<double>(s.flips));
-  addFieldValue(fd, "FacesBelowMinimumAngle", s.facesBelowMinAngle);
-  addFieldValue(fd, "ElapsedSeconds", s.seconds);
+  const double values[] = { this->MinimumAngle, delta, s.outputMinAngle, s.maxError, s.inputMinAngle,
+    static_cast<double>(s.inputVertices), static_cast<double>(s.outputVertices),
+    static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
+    static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
+    static_cast<double>(s.splits), static_cast<double>(s.flips),
+    static_cast<double>(s.facesBelowMinAngle), s.seconds };
+  static_assert(sizeof(values) / sizeof(values[0]) == sizeof(summaryNames) / sizeof(summaryNames[0]),
+    "one value per summary name");
+  for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
+    addFieldValue(output->GetFieldData(), summaryNames[i], values[i]);
 
   this->AchievedMinimumAngle = s.outputMinAngle;
   this->AchievedMaximumError = s.maxError;
@@ -340,6 +717,8 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HausdorffDistanceMode: "
      << (this->HausdorffDistanceMode == ABSOLUTE_DISTANCE ? "Absolute" : "RelativeToDiagonal") << "\n";
   os << indent << "InitialSimplification: " << this->InitialSimplification << "\n";
+  os << indent << "WeldDuplicatePoints: " << this->WeldDuplicatePoints << "\n";
+  os << indent << "PassInputArrays: " << this->PassInputArrays << "\n";
   os << indent << "SimplificationAngleGuard: " << this->SimplificationAngleGuard << "\n";
   os << indent << "AllowFlips: " << this->AllowFlips << "\n";
   os << indent << "FinalRelocation: " << this->FinalRelocation << "\n";

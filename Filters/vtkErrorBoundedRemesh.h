@@ -18,25 +18,75 @@
  * operator whose result cannot be certified within the bound (0.999 of it, a margin for rounding) is
  * not applied, nor one that would make the surface cross itself.
  *
- * Input: vtkPolyData. Triangles are used as they are; quads, polygons and triangle strips are
- * triangulated; vertices and lines are dropped with a warning; triangles that repeat a point are
- * dropped with a warning. The surface must be 2-manifold (an edge shared by at most two triangles,
- * the triangles around a point forming one fan): otherwise the filter fails with an error naming how
- * many edges or points are at fault and one example. Points with NaN or infinite coordinates are an
- * error too. Inconsistently oriented faces are re-oriented; a non-orientable surface (a Klein bottle)
- * is cut along a seam that stays fixed. An empty input gives an empty output. The input is never
- * modified.
+ * Input: vtkPolyData, whatever a scanner, a CAD exporter or a simulation produced. What happens to
+ * each kind of bad input (docs/ROBUSTNESS.md lists the test of each):
+ *  - Triangles are used as they are; quads, polygons and triangle strips are triangulated; vertex
+ *    and line cells are dropped with a warning (they are not surface), and so are polygon cells with
+ *    fewer than three points.
+ *  - Points with identical coordinates are welded into one (WeldDuplicatePoints, on by default), so
+ *    a triangle soup (an STL read without merging, every triangle with its own points) is remeshed
+ *    as the surface it describes. Only exact duplicates are merged; the count is the field value
+ *    `WeldedPoints`.
+ *  - Triangles that repeat a point (also after welding) have no area and are dropped with a warning;
+ *    a triangle with the same three points as an earlier one (either orientation) is dropped with a
+ *    warning. Zero-area triangles with three distinct points (collinear, or coincident points kept
+ *    apart by WeldDuplicatePoints off) are kept: they are bad triangles the angle pass removes.
+ *  - The surface must be 2-manifold (an edge shared by at most two triangles, the triangles around a
+ *    point forming one fan): otherwise the filter fails with an error naming how many edges or
+ *    points are at fault and one example point id (and, if points were welded, how to keep them
+ *    apart).
+ *  - Points used by the surface must have finite coordinates: NaN or infinite ones are an error that
+ *    names how many and one example. Points no cell uses (isolated vertices) are ignored, NaN or
+ *    not, and are not in the output; they do not count in the bounding box.
+ *  - Inconsistently oriented faces are re-oriented, with a warning, to the orientation most faces
+ *    of their component have; a non-orientable surface (a Klein bottle) is cut along a seam that
+ *    stays fixed.
+ *  - An empty input (or one without surface cells) gives an empty output without error; a surface
+ *    whose points all coincide is an error (with welding on it is dropped as repeating a point).
+ *  - Far-off or tiny surfaces: the core works in coordinates relative to the centre of the
+ *    surface's bounding box (added back on output) and has no absolute tolerances, so a translated
+ *    or uniformly scaled input gives the correspondingly transformed output: bit for bit when the
+ *    scale is a power of two and the translation zero; otherwise the guarantees hold on the
+ *    transformed run and the output differs by rounding-level decisions only (see ROBUSTNESS.md).
+ *  - A MinimumAngle or MaximumHausdorffDistance that is NaN, or an error bound that is not a
+ *    positive finite distance (0, or relative and overflowing), is an error; the setters clamp to
+ *    the documented ranges. A bound larger than the surface is accepted.
+ *  - A mesh whose every angle is already at least MinimumAngle is returned as it is (same points,
+ *    same triangles; no simplification, no relocation), since nothing needs to change. With
+ *    MinimumAngle 0 that holds for every input.
+ * The input data object is never modified.
  *
  * Output: the remeshed triangles (double precision points) with two cell arrays,
  * `MinimumAngle` (degrees, the smallest angle of the cell) and `ApproximationError` (a certified
  * upper bound of the distance from the cell to the input, world units), and field data summarising
- * the run (see the *FieldName constants below). Input point and cell data are not carried over.
+ * the run: `MinimumAngleTarget`, `HausdorffDistanceBound` (world units), `AchievedMinimumAngle`,
+ * `AchievedMaximumError` (certified, both directions), `InputMinimumAngle`, `InputVertices`,
+ * `OutputVertices`, `WeldedPoints`, the operator counts `SimplificationCollapses`, `Collapses`,
+ * `Relocations`, `Splits`, `Flips`, and `FacesBelowMinimumAngle`, `ElapsedSeconds`.
+ *
+ * With PassInputArrays (default on), the input's arrays are carried over: point data is interpolated
+ * at each output vertex's closest point on the input (linear on the input triangle there), cell data
+ * is copied from the input cell closest to each output cell's centroid (a polygon or strip is one
+ * cell, even though it was triangulated), field data is copied. Point arrays that cannot be
+ * interpolated (strings and other non-numeric arrays), arrays whose length does not match the points
+ * or cells, ghost arrays, and attributes VTK does not interpolate or copy (global ids) are not
+ * carried and are named in one warning. Where an input array has the name of one of the filter's own
+ * output arrays (cell or field data), the filter's own wins, with a warning.
+ *
+ * Aborting (SetAbortExecute from a progress observer, or ParaView's abort button) stops the run at
+ * the next check, within a fraction of a second, and the output is the valid mesh reached so far:
+ * every operator applied so far was certified, so it is 2-manifold, of the input's topology and
+ * within the bound; the arrays are written for it, and a warning says it was aborted. A run that
+ * hits MaximumNumberOfVertices or MaximumNumberOfIterations warns, naming the property, and returns
+ * the valid mesh reached. Separate filter instances may run in parallel threads (each on its own
+ * input); they give the results of sequential runs bit for bit.
  *
  * @warning The minimum angle is a goal, the error bound is a guarantee. Where the angle cannot be
  * reached within the bound and the caps, the filter stops cleanly, warns, and the `MinimumAngle` array
  * shows the cells that fall short; GetReachedMinimumAngle() tells.
  *
- * @warning Point and cell data of the input are not interpolated onto the output.
+ * @warning Interpolated point data is that of the input at the closest point: normals carried this
+ * way describe the input, not the remeshed triangles, and are not renormalised.
  *
  * @sa vtkQuadricDecimation vtkStaticCellLocator vtkMeshQuality
  */
@@ -110,6 +160,30 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Weld points with identical coordinates before remeshing, so that a triangle soup (every
+   * triangle with its own copies of its points, as an STL file read without merging) is one
+   * surface. Only exact duplicates are merged. Turn off to keep coincident points apart (a crack
+   * whose two sides share coordinates then stays open). Default on.
+   */
+  vtkSetMacro(WeldDuplicatePoints, bool);
+  vtkGetMacro(WeldDuplicatePoints, bool);
+  vtkBooleanMacro(WeldDuplicatePoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Carry the input's arrays to the output: point data interpolated at each output vertex's
+   * closest point on the input, cell data copied from the input cell closest to each output cell's
+   * centroid, field data copied. Arrays that cannot be carried are named in a warning. Off: the
+   * output has only the filter's own arrays. Default on.
+   */
+  vtkSetMacro(PassInputArrays, bool);
+  vtkGetMacro(PassInputArrays, bool);
+  vtkBooleanMacro(PassInputArrays, bool);
+  ///@}
+
+  ///@{
   /** Allow edge flips in the angle pass and around new vertices. Default on. */
   vtkSetMacro(AllowFlips, bool);
   vtkGetMacro(AllowFlips, bool);
@@ -173,6 +247,8 @@ protected:
   double MaximumHausdorffDistance = 0.002;
   int HausdorffDistanceMode = RELATIVE_TO_DIAGONAL;
   bool InitialSimplification = true;
+  bool WeldDuplicatePoints = true;
+  bool PassInputArrays = true;
   double SimplificationAngleGuard = 10.0;
   bool AllowFlips = true;
   bool FinalRelocation = true;

@@ -19,10 +19,15 @@
         worse, and keeps the two-sided Hausdorff distance to the input within the bound; the bound is
         certified, not sampled. The minimum angle is a goal, the error bound is a guarantee.
         The input must be a 2-manifold polygonal surface (vtkPolyData); polygons and strips are
-        triangulated, vertices and lines are dropped. The output has two cell arrays, MinimumAngle
-        (degrees, smallest angle of the cell) and ApproximationError (certified upper bound of the
-        distance from the cell to the input, world units), and field data summarising the run.
-        Input point and cell data are not carried over.
+        triangulated, vertices and lines are dropped, points with identical coordinates are welded
+        (a triangle soup works), triangles that repeat a point or another triangle are dropped, and
+        points no cell uses are ignored; non-manifold input and NaN coordinates are errors that name
+        an example. A mesh whose every angle is already at least Minimum Angle is returned as it is.
+        The output has two cell arrays, MinimumAngle (degrees, smallest angle of the cell) and
+        ApproximationError (certified upper bound of the distance from the cell to the input, world
+        units), and field data summarising the run. Input point data is interpolated at the closest
+        point on the input, cell data copied from the closest input cell, field data copied (Pass
+        Input Arrays). Aborting leaves the valid mesh reached so far.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -106,6 +111,36 @@
           region already had a smaller one). Default 10, range [0, 59].
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="WeldDuplicatePoints"
+                         label="Weld Duplicate Points"
+                         command="SetWeldDuplicatePoints"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Weld points with identical coordinates before remeshing, so that a triangle soup (every
+          triangle with its own copies of its points, as an STL file read without merging) is one
+          surface. Only exact duplicates are merged. Turn off to keep coincident points apart (a crack
+          whose two sides share coordinates then stays open). Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PassInputArrays"
+                         label="Pass Input Arrays"
+                         command="SetPassInputArrays"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Carry the input's arrays to the output: point data interpolated at each output vertex's
+          closest point on the input, cell data copied from the input cell closest to each output
+          cell's centroid, field data copied. Arrays that cannot be carried (non-numeric point arrays,
+          arrays of the wrong length, ghost arrays, global ids) are named in a warning; where an input
+          array has the name of one of the filter's own, the filter's own wins. Off: the output has
+          only the filter's own arrays. Default on.
+        </Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="AllowFlips"
                          label="Allow Flips"
