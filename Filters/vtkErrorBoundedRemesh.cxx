@@ -15,6 +15,7 @@
 // The input is only read (no InitTraversal on its cell arrays), so it is never modified.
 #include "vtkErrorBoundedRemesh.h"
 
+#include "ebrGeometry.h"
 #include "ebrRemesher.h"
 
 #include "vtkCellArray.h"
@@ -605,6 +606,37 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   output->SetPoints(outPts);
   output->SetPolys(outCells);
+  // The angles of the triangles as returned: far from the origin (relative to its size), rounding
+  // the points to world coordinates can move an angle by more than the core's 1e-9 degrees.
+  std::vector<double> faceAngle(static_cast<size_t>(nOutTris));
+  double minimumAngle = 180, roundingDeficit = 0;
+  int below = 0, belowByRounding = 0;
+  for (vtkIdType i = 0; i < nOutTris; ++i)
+  {
+    const auto& t = res.triangles[i];
+    const double a = ebr::minAngle(
+      res.points[t[0]] + centre, res.points[t[1]] + centre, res.points[t[2]] + centre);
+    faceAngle[i] = a;
+    minimumAngle = std::min(minimumAngle, a);
+    if (a < this->MinimumAngle - 1e-9)
+    {
+      ++below;
+      if (res.faceMinAngle[i] >= this->MinimumAngle - 1e-9)
+      {
+        ++belowByRounding;
+        roundingDeficit = std::max(roundingDeficit, this->MinimumAngle - a);
+      }
+    }
+  }
+  if (nOutTris == 0)
+    minimumAngle = 0;
+  if (belowByRounding > 0)
+  {
+    vtkWarningMacro(<< belowByRounding << " face(s) fall below " << this->MinimumAngle
+                    << " degrees, by at most " << roundingDeficit
+                    << ", only by rounding the output points to world coordinates (the surface "
+                       "lies far from the origin for its size).");
+  }
 
   const char* summaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
     "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
@@ -682,7 +714,7 @@ int vtkErrorBoundedRemesh::RequestData(
   errors->SetNumberOfTuples(nOutTris);
   for (vtkIdType i = 0; i < nOutTris; ++i)
   {
-    angles->SetValue(i, res.faceMinAngle[i]);
+    angles->SetValue(i, faceAngle[i]);
     errors->SetValue(i, res.faceError[i]);
   }
   output->GetCellData()->AddArray(angles);
@@ -690,20 +722,20 @@ int vtkErrorBoundedRemesh::RequestData(
   output->GetCellData()->SetActiveScalars(MinimumAngleArrayName());
 
   const ebr::Stats& s = res.stats;
-  const double values[] = { this->MinimumAngle, delta, s.outputMinAngle, s.maxError, s.inputMinAngle,
+  const double values[] = { this->MinimumAngle, delta, minimumAngle, s.maxError, s.inputMinAngle,
     static_cast<double>(s.inputVertices), static_cast<double>(s.outputVertices),
     static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
     static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
     static_cast<double>(s.splits), static_cast<double>(s.flips),
-    static_cast<double>(s.facesBelowMinAngle), s.seconds };
+    static_cast<double>(below), s.seconds };
   static_assert(sizeof(values) / sizeof(values[0]) == sizeof(summaryNames) / sizeof(summaryNames[0]),
     "one value per summary name");
   for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
     addFieldValue(output->GetFieldData(), summaryNames[i], values[i]);
 
-  this->AchievedMinimumAngle = s.outputMinAngle;
+  this->AchievedMinimumAngle = minimumAngle;
   this->AchievedMaximumError = s.maxError;
-  this->ReachedMinimumAngle = s.reachedMinAngle;
+  this->ReachedMinimumAngle = below == 0;
   this->UpdateProgress(1.0);
   return 1;
 }
