@@ -28,6 +28,19 @@ add_test(NAME filter.badinput COMMAND TestErrorBoundedRemesh badinput "${ebr_dat
 set_tests_properties(filter.guarantees.spot.theta35 filter.deterministic filter.badinput
   PROPERTIES LABELS "filter" TIMEOUT 900)
 
+# ---- robustness (issue 4): bad input, equivariance, data preservation, faults ---------------------
+find_package(Threads REQUIRED)
+add_executable(TestRobustness TestRobustness.cxx)
+target_compile_definitions(TestRobustness PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
+target_link_libraries(TestRobustness PRIVATE ErrorBoundedRemesh::Filters Threads::Threads
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersVerdict VTK::FiltersSources
+  VTK::IOXML VTK::IOPLY)
+foreach(group BadInput Equivariance Arrays Faults)
+  string(TOLOWER ${group} name)
+  add_test(NAME robust.${name} COMMAND TestRobustness ${group})
+  set_tests_properties(robust.${name} PROPERTIES LABELS "robust" TIMEOUT 600)
+endforeach()
+
 # ---- the command-line tool ------------------------------------------------------------------------
 add_test(NAME cli.ebremesh COMMAND ${CMAKE_COMMAND}
   -DEBREMESH=$<TARGET_FILE:ebremesh> -DDATA=${ebr_data} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli

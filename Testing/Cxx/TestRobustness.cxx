@@ -1,0 +1,1140 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Robustness tests of vtkErrorBoundedRemesh (issue 4: bad input, data preservation, faults). Each
+// case builds its bad input here (or reads a mesh of Testing/Data), runs the filter with a message
+// log, checks the policy of docs/ROBUSTNESS.md, and checks independently of the filter that what it
+// returned is a valid mesh: triangles with finite points, no non-manifold edge (vtkFeatureEdges) or
+// vertex (link of every vertex), the two-sided distance by dense sampling against locators built
+// here, angles by vtkMeshQuality. Every run also checks that the input came back bit for bit.
+//
+//   TestRobustness [FILTER]   runs the cases whose name contains FILTER (BadInput, Equivariance,
+//                             Arrays, Faults), all without one.
+#include "TestFilterHelpers.h"
+#include "TestHarness.h"
+
+#include "vtkErrorBoundedRemesh.h"
+
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkMeshQuality.h"
+#include "vtkPlatonicSolidSource.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <thread>
+
+#ifndef EBR_TEST_DATA_DIR
+#error "EBR_TEST_DATA_DIR must name Testing/Data"
+#endif
+
+namespace
+{
+using namespace ebrtest;
+using Clock = std::chrono::steady_clock;
+
+const std::string DataDir = EBR_TEST_DATA_DIR;
+
+double seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// ---- building inputs ---------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> makePolyData(
+  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& polys)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  for (const auto& x : points)
+    p->InsertNextPoint(x.data());
+  vtkNew<vtkCellArray> cells;
+  for (const auto& c : polys)
+    cells->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
+  pd->SetPoints(p);
+  pd->SetPolys(cells);
+  return pd;
+}
+
+std::vector<std::array<double, 3>> pointsOf(vtkPolyData* pd)
+{
+  std::vector<std::array<double, 3>> p(static_cast<size_t>(pd->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    pd->GetPoint(i, p[i].data());
+  return p;
+}
+
+std::vector<std::vector<vtkIdType>> polysOf(vtkPolyData* pd)
+{
+  std::vector<std::vector<vtkIdType>> c;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    c.emplace_back(ids, ids + n);
+  }
+  return c;
+}
+
+// A sphere without its point data (vtkSphereSource adds normals).
+vtkSmartPointer<vtkPolyData> bareSphere(int res)
+{
+  auto s = sphere(res);
+  return makePolyData(pointsOf(s), polysOf(s));
+}
+
+vtkSmartPointer<vtkPolyData> bareMesh(const std::string& name)
+{
+  auto m = readMesh(DataDir + "/" + name);
+  return makePolyData(pointsOf(m), polysOf(m));
+}
+
+// Every triangle with its own copies of its points, as an STL file read without merging.
+vtkSmartPointer<vtkPolyData> soupOf(vtkPolyData* pd)
+{
+  const auto p = pointsOf(pd);
+  std::vector<std::array<double, 3>> q;
+  std::vector<std::vector<vtkIdType>> c;
+  for (const auto& t : polysOf(pd))
+  {
+    c.emplace_back();
+    for (vtkIdType v : t)
+    {
+      c.back().push_back(static_cast<vtkIdType>(q.size()));
+      q.push_back(p[v]);
+    }
+  }
+  return makePolyData(q, c);
+}
+
+vtkSmartPointer<vtkPolyData> transformed(vtkPolyData* pd, double scale, const double shift[3])
+{
+  auto p = pointsOf(pd);
+  for (auto& x : p)
+    for (int k = 0; k < 3; ++k)
+      x[k] = scale * x[k] + shift[k];
+  return makePolyData(p, polysOf(pd));
+}
+
+// The surface of pd as triangles only (polygons and strips triangulated by VTK, vertices and lines
+// left out): the reference for distances.
+vtkSmartPointer<vtkPolyData> surfaceOf(vtkPolyData* pd)
+{
+  vtkNew<vtkTriangleFilter> t;
+  t->SetInputData(pd);
+  t->PassVertsOff();
+  t->PassLinesOff();
+  t->Update();
+  auto s = vtkSmartPointer<vtkPolyData>::New();
+  s->ShallowCopy(t->GetOutput());
+  return s;
+}
+
+// ---- bitwise comparison --------------------------------------------------------------------------
+bool sameArray(vtkAbstractArray* a, vtkAbstractArray* b)
+{
+  if (!a || !b)
+    return a == b;
+  if (std::string(a->GetClassName()) != b->GetClassName() ||
+    std::string(a->GetName() ? a->GetName() : "") != (b->GetName() ? b->GetName() : "") ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+    a->GetNumberOfTuples() != b->GetNumberOfTuples())
+    return false;
+  const vtkIdType n = a->GetNumberOfValues();
+  if (vtkDataArray::SafeDownCast(a))
+    return n == 0 || std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+                       static_cast<size_t>(n) * static_cast<size_t>(a->GetDataTypeSize())) == 0;
+  for (vtkIdType i = 0; i < n; ++i)
+    if (a->GetVariantValue(i).ToString() != b->GetVariantValue(i).ToString())
+      return false;
+  return true;
+}
+
+bool sameFields(vtkFieldData* a, vtkFieldData* b)
+{
+  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+    return false;
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+    if (!sameArray(a->GetAbstractArray(i), b->GetAbstractArray(i)))
+      return false;
+  return true;
+}
+
+bool sameAttributes(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
+{
+  if (!sameFields(a, b))
+    return false;
+  for (int r = 0; r < vtkDataSetAttributes::NUM_ATTRIBUTES; ++r)
+  {
+    auto x = a->GetAbstractAttribute(r), y = b->GetAbstractAttribute(r);
+    if ((x == nullptr) != (y == nullptr) || (x && std::string(x->GetName() ? x->GetName() : "") !=
+                                                  (y->GetName() ? y->GetName() : "")))
+      return false;
+  }
+  return true;
+}
+
+bool sameCells(vtkCellArray* a, vtkCellArray* b)
+{
+  if (!a || !b)
+    return (!a || a->GetNumberOfCells() == 0) && (!b || b->GetNumberOfCells() == 0);
+  return sameArray(a->GetOffsetsArray(), b->GetOffsetsArray()) &&
+    sameArray(a->GetConnectivityArray(), b->GetConnectivityArray());
+}
+
+// Points, the four cell arrays, point, cell and field data: equal bit for bit.
+bool sameContent(vtkPolyData* a, vtkPolyData* b)
+{
+  const bool points = (!a->GetPoints() && !b->GetPoints()) ||
+    (a->GetPoints() && b->GetPoints() && sameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()));
+  return points && sameCells(a->GetVerts(), b->GetVerts()) && sameCells(a->GetLines(), b->GetLines()) &&
+    sameCells(a->GetPolys(), b->GetPolys()) && sameCells(a->GetStrips(), b->GetStrips()) &&
+    sameAttributes(a->GetPointData(), b->GetPointData()) &&
+    sameAttributes(a->GetCellData(), b->GetCellData()) && sameFields(a->GetFieldData(), b->GetFieldData());
+}
+
+// ---- running -----------------------------------------------------------------------------------
+// Runs a filter on pd (configured by `setup`), its messages in `log`, and checks that pd came back
+// unchanged: same content bit for bit, same modification time.
+vtkSmartPointer<vtkErrorBoundedRemesh> run(vtkPolyData* pd, Log& log,
+  const std::function<void(vtkErrorBoundedRemesh*)>& setup = nullptr)
+{
+  vtkNew<vtkPolyData> before;
+  before->DeepCopy(pd);
+  const vtkMTimeType mtime = pd->GetMTime();
+  auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+  log.watch(f);
+  log.watch(f->GetExecutive()); // "returned failure" reports of the pipeline, expected on errors
+  if (setup)
+    setup(f);
+  f->SetInputData(pd);
+  f->Update();
+  CHECK_MSG(sameContent(pd, before), "the filter modified its input");
+  CHECK(pd->GetMTime() == mtime);
+  return f;
+}
+
+std::string all(const std::vector<std::string>& v)
+{
+  std::string s;
+  for (const auto& m : v)
+    s += m + "\n";
+  return s;
+}
+
+// Vertices whose triangles do not form one fan (their link is not one path or cycle).
+int nonManifoldVertices(vtkPolyData* pd)
+{
+  std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> link(
+    static_cast<size_t>(pd->GetNumberOfPoints()));
+  for (const auto& t : polysOf(pd))
+    for (int k = 0; k < 3; ++k)
+      link[t[k]].emplace_back(t[(k + 1) % 3], t[(k + 2) % 3]);
+  int bad = 0;
+  for (const auto& l : link)
+  {
+    if (l.empty())
+      continue;
+    std::map<vtkIdType, std::vector<vtkIdType>> adj;
+    for (const auto& e : l)
+    {
+      adj[e.first].push_back(e.second);
+      adj[e.second].push_back(e.first);
+    }
+    bool ok = true;
+    for (const auto& a : adj)
+      ok &= a.second.size() <= 2;
+    std::set<vtkIdType> seen{ adj.begin()->first };
+    std::vector<vtkIdType> stack{ adj.begin()->first };
+    while (!stack.empty())
+    {
+      const vtkIdType v = stack.back();
+      stack.pop_back();
+      for (vtkIdType u : adj[v])
+        if (seen.insert(u).second)
+          stack.push_back(u);
+    }
+    ok &= seen.size() == adj.size();
+    bad += ok ? 0 : 1;
+  }
+  return bad;
+}
+
+double minimumAngleOf(vtkPolyData* pd)
+{
+  vtkNew<vtkMeshQuality> q;
+  q->SetInputData(pd);
+  q->SetTriangleQualityMeasureToMinAngle();
+  q->Update();
+  auto a = q->GetOutput()->GetCellData()->GetArray("Quality");
+  double m = 180;
+  for (vtkIdType c = 0; a && c < a->GetNumberOfTuples(); ++c)
+    m = std::min(m, a->GetTuple1(c));
+  return m;
+}
+
+// A valid remesh of `reference` (a triangle surface) within delta: all triangles, finite points,
+// 2-manifold, two-sided sampled distance within the bound, the MinimumAngle array honest and the
+// target reached where the filter says so. Returns the topology for further checks.
+Topology checkValid(vtkErrorBoundedRemesh* f, vtkPolyData* reference, const std::string& what)
+{
+  vtkPolyData* out = f->GetOutput();
+  const double delta = f->GetAbsoluteErrorBound();
+  CHECK_MSG(out->GetNumberOfPolys() > 0, what);
+  CHECK_MSG(out->GetPolys()->IsHomogeneous() == 3, what);
+  CHECK_MSG(out->GetNumberOfVerts() + out->GetNumberOfLines() + out->GetNumberOfStrips() == 0, what);
+  bool finite = true;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    finite &= std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+  }
+  CHECK_MSG(finite, what + ": NaN or infinite output points");
+  const Topology t = topologyOf(out);
+  CHECK_MSG(t.NonManifoldEdges == 0, what);
+  CHECK_MSG(nonManifoldVertices(out) == 0, what);
+  const double d1 = sampledDistance(out, reference, 6), d2 = sampledDistance(reference, out, 3);
+  CHECK_MSG(d1 <= delta * (1 + 1e-9) && d2 <= delta * (1 + 1e-9),
+    what + ": sampled distance " + std::to_string(d1 / delta) + " / " + std::to_string(d2 / delta) +
+      " of the bound");
+  CHECK_MSG(f->GetAchievedMaximumError() <= delta * (1 + 1e-12), what);
+  const double qmin = minimumAngleOf(out);
+  CHECK_MSG(std::abs(qmin - f->GetAchievedMinimumAngle()) < 1e-6, what);
+  if (f->GetReachedMinimumAngle())
+    CHECK_MSG(qmin >= f->GetMinimumAngle() - 1e-6, what + ": min angle " + std::to_string(qmin));
+  auto angles = out->GetCellData()->GetArray(vtkErrorBoundedRemesh::MinimumAngleArrayName());
+  CHECK_MSG(angles && angles->GetNumberOfTuples() == out->GetNumberOfPolys(), what);
+  return t;
+}
+
+// Points and triangles of two outputs, bit for bit.
+bool sameGeometry(vtkPolyData* a, vtkPolyData* b)
+{
+  return a->GetNumberOfPoints() == b->GetNumberOfPoints() && a->GetPoints() && b->GetPoints() &&
+    sameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()) &&
+    sameCells(a->GetPolys(), b->GetPolys());
+}
+
+// Distance from x to cell c of pd (any cell type), by the cell's own EvaluatePosition.
+double distanceToCell(vtkPolyData* pd, vtkIdType c, const double x[3])
+{
+  vtkNew<vtkGenericCell> cell;
+  pd->GetCell(c, cell);
+  double closest[3], pcoords[3], d2;
+  int sub;
+  std::vector<double> weights(static_cast<size_t>(cell->GetNumberOfPoints()) + 3);
+  cell->EvaluatePosition(x, closest, sub, pcoords, d2, weights.data());
+  return std::sqrt(d2);
+}
+
+// Checks that the id carried in cell array `name` is that of an input cell nearest to each output
+// cell's centroid (among the input's polygons and strips).
+void checkCellIds(vtkPolyData* input, vtkPolyData* out, const char* name, const std::string& what)
+{
+  auto ids = out->GetCellData()->GetArray(name);
+  CHECK_MSG(ids && ids->GetNumberOfTuples() == out->GetNumberOfCells(), what);
+  if (!ids)
+    return;
+  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const double tol = 1e-9 * input->GetLength();
+  int wrong = 0;
+  auto tris = polysOf(out);
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    double g[3] = { 0, 0, 0 };
+    for (vtkIdType v : tris[c])
+    {
+      double x[3];
+      out->GetPoint(v, x);
+      for (int k = 0; k < 3; ++k)
+        g[k] += x[k] / 3.0;
+    }
+    const vtkIdType got = static_cast<vtkIdType>(ids->GetTuple1(c));
+    if (got < first || got >= input->GetNumberOfCells())
+    {
+      ++wrong;
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (vtkIdType i = first; i < input->GetNumberOfCells(); ++i)
+      best = std::min(best, distanceToCell(input, i, g));
+    wrong += distanceToCell(input, got, g) <= best + tol ? 0 : 1;
+  }
+  CHECK_MSG(wrong == 0, what + ": " + std::to_string(wrong) + " cells got the id of a cell not nearest");
+}
+
+// ================================================================================================
+// Bad input
+TEST_CASE(BadInputTriangleSoupIsWelded)
+{
+  auto ref = bareSphere(12);
+  auto soup = soupOf(ref);
+  Log log;
+  auto f = run(soup, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  const Topology t = checkValid(f, ref, "welded soup");
+  CHECK(t.Components == 1 && t.BoundaryLoops == 0 && t.Euler == 2);
+  CHECK(field(f->GetOutput(), "WeldedPoints") == soup->GetNumberOfPoints() - ref->GetNumberOfPoints());
+  CHECK(f->GetReachedMinimumAngle());
+  // without welding every triangle is a surface of its own: it stays one
+  Log log2;
+  auto g = run(soup, log2, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
+  CHECK(log2.Errors.empty());
+  CHECK(topologyOf(g->GetOutput()).Components == ref->GetNumberOfPolys());
+  CHECK(field(g->GetOutput(), "WeldedPoints") == 0);
+}
+
+TEST_CASE(BadInputDuplicateTrianglesAreDropped)
+{
+  auto ref = bareSphere(12);
+  auto polys = polysOf(ref);
+  polys.push_back(polys[5]);                                     // the same triangle again
+  polys.push_back({ polys[7][0], polys[7][2], polys[7][1] });     // and one the other way round
+  polys.push_back({ polys[9][1], polys[9][2], polys[9][0] });     // and one rotated
+  auto pd = makePolyData(pointsOf(ref), polys);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK(log.mentions(log.Warnings, "Dropped 3 duplicate triangle"));
+  const Topology t = checkValid(f, ref, "duplicates");
+  CHECK(t.Euler == 2 && t.BoundaryLoops == 0);
+  // two copies of one triangle (a closed "pillow" without volume) are one triangle
+  Log log2;
+  auto g = run(makePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 0.9, 0 } }, { { 0, 1, 2 }, { 0, 2, 1 } }), log2);
+  CHECK(log2.Errors.empty() && g->GetOutput()->GetNumberOfPolys() == 1);
+}
+
+TEST_CASE(BadInputNonManifoldVertexIsRejected)
+{
+  // two tetrahedra sharing point 0 (the non-manifold edge is tested by TestErrorBoundedRemesh)
+  const std::vector<std::array<double, 3>> p = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+    { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, -1 } };
+  const std::vector<std::vector<vtkIdType>> t = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 },
+    { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 }, { 4, 6, 5 } };
+  Log log;
+  auto f = run(makePolyData(p, t), log);
+  CHECK(log.mentions(log.Errors, "1 non-manifold vertex"));
+  CHECK(log.mentions(log.Errors, "point 0"));
+  CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+  // the same, but the second tetrahedron has its own copy of the shared point: welding makes the
+  // pinch, and the message says how to keep the points apart
+  auto q = p;
+  q.push_back(p[0]);
+  auto u = t;
+  for (size_t i = 4; i < u.size(); ++i)
+    for (auto& v : u[i])
+      v = v == 0 ? 7 : v;
+  Log log2;
+  run(makePolyData(q, u), log2);
+  CHECK(log2.mentions(log2.Errors, "non-manifold vertex"));
+  CHECK(log2.mentions(log2.Errors, "WeldDuplicatePoints off"));
+  Log log3;
+  auto g = run(makePolyData(q, u), log3, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
+  CHECK_MSG(log3.Errors.empty(), all(log3.Errors));
+  CHECK(topologyOf(g->GetOutput()).Components == 2);
+}
+
+TEST_CASE(BadInputDegenerateTriangles)
+{
+  auto ref = bareSphere(12);
+  auto p = pointsOf(ref);
+  // (a) a zero-area triangle with three distinct, collinear points: edge (a, b) of a face is split
+  // at its midpoint m on one side only, and the sliver (b, m, a) closes the gap
+  {
+    auto q = p;
+    auto t = polysOf(ref);
+    const vtkIdType a = t[40][0], b = t[40][1], c = t[40][2];
+    const vtkIdType m = static_cast<vtkIdType>(q.size());
+    q.push_back({ 0.5 * (q[a][0] + q[b][0]), 0.5 * (q[a][1] + q[b][1]), 0.5 * (q[a][2] + q[b][2]) });
+    t[40] = { a, m, c };
+    t.push_back({ m, b, c });
+    t.push_back({ b, m, a });
+    Log log;
+    auto f = run(makePolyData(q, t), log);
+    CHECK_MSG(log.Errors.empty(), all(log.Errors));
+    const Topology tp = checkValid(f, ref, "collinear sliver");
+    CHECK(tp.Euler == 2 && tp.BoundaryLoops == 0);
+    CHECK(f->GetReachedMinimumAngle());
+  }
+  // (b) zero-length edges: a copy of point a, kept apart (welding off), used by two triangles
+  {
+    auto q = p;
+    auto t = polysOf(ref);
+    const vtkIdType a = t[40][0], b = t[40][1], c = t[40][2];
+    const vtkIdType m = static_cast<vtkIdType>(q.size());
+    q.push_back(q[a]);
+    t[40] = { m, b, c };
+    t.push_back({ a, m, c });
+    t.push_back({ a, b, m });
+    auto pd = makePolyData(q, t);
+    Log log;
+    auto f = run(pd, log, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
+    CHECK_MSG(log.Errors.empty(), all(log.Errors));
+    const Topology tp = checkValid(f, ref, "coincident points");
+    CHECK(tp.Euler == 2);
+    // with welding, the two extra triangles repeat a point and are dropped: the sphere is left
+    Log log2;
+    auto g = run(pd, log2);
+    CHECK(log2.Errors.empty());
+    CHECK(log2.mentions(log2.Warnings, "Dropped 2 triangle(s) that repeat a point"));
+    checkValid(g, ref, "coincident points, welded");
+  }
+  // (c) a triangle whose three points coincide: dropped when welded (empty output), an error if not
+  {
+    auto pd = makePolyData({ { 1, 2, 3 }, { 1, 2, 3 }, { 1, 2, 3 } }, { { 0, 1, 2 } });
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty());
+    CHECK(log.mentions(log.Warnings, "repeat a point"));
+    CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+    Log log2;
+    run(pd, log2, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
+    CHECK(log2.mentions(log2.Errors, "coincide"));
+  }
+}
+
+TEST_CASE(BadInputInconsistentOrientation)
+{
+  // every third face reversed, face 0 among them: the majority's orientation (outward) wins
+  auto ref = bareSphere(12);
+  auto t = polysOf(ref);
+  for (size_t i = 0; i < t.size(); i += 3)
+    std::swap(t[i][1], t[i][2]);
+  Log log;
+  auto f = run(makePolyData(pointsOf(ref), t), log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK(log.mentions(log.Warnings, "re-oriented"));
+  checkValid(f, ref, "inconsistent orientation");
+  CHECK_MSG(foldedFaces(f->GetOutput(), ref) == 0, "output faces point inwards");
+}
+
+TEST_CASE(BadInputIsolatedVerticesAreIgnored)
+{
+  auto ref = bareSphere(12);
+  auto p = pointsOf(ref);
+  p.insert(p.begin(), { 1e6, -1e6, 1e6 }); // far away: would change a relative bound
+  p.push_back({ std::nan(""), 0, 0 });
+  auto t = polysOf(ref);
+  for (auto& c : t)
+    for (auto& v : c)
+      ++v;
+  Log log;
+  auto f = run(makePolyData(p, t), log);
+  Log logRef;
+  auto g = run(ref, logRef);
+  CHECK_MSG(log.Errors.empty() && log.Warnings.empty(), all(log.Errors) + all(log.Warnings));
+  CHECK(f->GetAbsoluteErrorBound() == g->GetAbsoluteErrorBound());
+  CHECK_MSG(sameGeometry(f->GetOutput(), g->GetOutput()), "isolated points changed the result");
+}
+
+TEST_CASE(BadInputMixedCells)
+{
+  // a unit cube: bottom a quad, top two triangles, front a triangle strip, right a quad, back and
+  // left pentagons sharing point 8 on their common edge; plus a vertex cell and a line cell
+  const std::vector<std::array<double, 3>> p = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },
+    { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 }, { 0, 1, 0.5 } };
+  auto pd = makePolyData(p,
+    { { 0, 3, 2, 1 }, { 4, 5, 6 }, { 4, 6, 7 }, { 1, 2, 6, 5 }, { 2, 3, 8, 7, 6 }, { 0, 4, 7, 8, 3 } });
+  vtkNew<vtkCellArray> verts, lines, strips;
+  const vtkIdType v[1] = { 0 }, l[2] = { 0, 6 }, s[4] = { 0, 1, 4, 5 };
+  verts->InsertNextCell(1, v);
+  lines->InsertNextCell(2, l);
+  strips->InsertNextCell(4, s);
+  pd->SetVerts(verts);
+  pd->SetLines(lines);
+  pd->SetStrips(strips);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    ids->InsertNextValue(c);
+  pd->GetCellData()->AddArray(ids);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK(log.mentions(log.Warnings, "1 vertex cell(s) and 1 line cell(s)"));
+  const Topology t = checkValid(f, surfaceOf(pd), "mixed cells");
+  CHECK(t.Euler == 2 && t.BoundaryLoops == 0 && t.Components == 1);
+  checkCellIds(pd, f->GetOutput(), "InputCell", "mixed cells");
+}
+
+TEST_CASE(BadInputNonFiniteCoordinates)
+{
+  // a NaN point of the surface is tested by TestErrorBoundedRemesh; here infinity, and a NaN point
+  // no cell uses, which is ignored (BadInputIsolatedVerticesAreIgnored)
+  auto pd = bareSphere(10);
+  pd->GetPoints()->SetPoint(7, 0, std::numeric_limits<double>::infinity(), 0);
+  pd->GetPoints()->SetPoint(9, 0, 0, -std::numeric_limits<double>::infinity());
+  Log log;
+  auto f = run(pd, log);
+  CHECK(log.mentions(log.Errors, "2 point(s) of the surface have NaN or infinite coordinates"));
+  CHECK(log.mentions(log.Errors, "point 7"));
+  CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+}
+
+TEST_CASE(BadInputParametersOutOfRange)
+{
+  auto pd = bareSphere(10);
+  vtkNew<vtkErrorBoundedRemesh> r;
+  r->SetMinimumAngle(-5);
+  CHECK(r->GetMinimumAngle() == 0);
+  r->SetMinimumAngle(75);
+  CHECK(r->GetMinimumAngle() == 59);
+  r->SetMaximumHausdorffDistance(-1);
+  CHECK(r->GetMaximumHausdorffDistance() == 0);
+  const double nan = std::nan("");
+  struct Bad
+  {
+    std::function<void(vtkErrorBoundedRemesh*)> Set;
+    const char* Says;
+  };
+  const Bad bad[] = {
+    { [&](vtkErrorBoundedRemesh* f) { f->SetMinimumAngle(nan); }, "MinimumAngle (nan)" },
+    { [&](vtkErrorBoundedRemesh* f) { f->SetMaximumHausdorffDistance(nan); }, "positive and finite" },
+    { [](vtkErrorBoundedRemesh* f) { f->SetMaximumHausdorffDistance(-1); }, "positive and finite" },
+    { [](vtkErrorBoundedRemesh* f) { f->SetMaximumHausdorffDistance(VTK_DOUBLE_MAX); },
+      "positive and finite" }, // relative to a diagonal of 1.7e10: overflows to infinity
+  };
+  const double none[3] = { 0, 0, 0 };
+  auto big = transformed(pd, 1e10, none);
+  for (const auto& b : bad)
+  {
+    Log log;
+    auto f = run(big, log, b.Set);
+    CHECK_MSG(log.mentions(log.Errors, b.Says), b.Says + std::string(": ") + all(log.Errors));
+    CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+  }
+  // a bound far larger than the surface is accepted: the coarsest valid mesh of the same topology
+  for (double d : { 10.0, 1e300 })
+  {
+    Log log;
+    auto f = run(pd, log, [d](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(d); });
+    CHECK_MSG(log.Errors.empty(), all(log.Errors));
+    const Topology t = checkValid(f, pd, "huge bound");
+    CHECK(t.Euler == 2 && t.Components == 1);
+  }
+  // a tiny bound: the caps end the run, which stays valid
+  {
+    Log log;
+    auto f = run(bareSphere(6), log,
+      [](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(1e-9); });
+    CHECK_MSG(log.Errors.empty(), all(log.Errors));
+    checkValid(f, bareSphere(6), "tiny bound");
+  }
+}
+
+TEST_CASE(BadInputSingleTriangle)
+{
+  {
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, std::sqrt(0.75), 0 } }, { { 0, 1, 2 } });
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty() && log.Warnings.empty());
+    CHECK(sameGeometry(f->GetOutput(), pd));
+  }
+  {
+    // a needle: its 5.7-degree corners are corners of the surface and cannot be removed within the
+    // bound; the filter says so and returns a valid mesh
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 0.05, 0 } }, { { 0, 1, 2 } });
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty());
+    CHECK(!f->GetReachedMinimumAngle());
+    CHECK(log.mentions(log.Warnings, "keep an angle below"));
+    const Topology t = checkValid(f, pd, "needle");
+    CHECK(t.Euler == 1 && t.BoundaryLoops == 1);
+  }
+}
+
+TEST_CASE(BadInputEmptyOrWithoutSurface)
+{
+  // (an empty vtkPolyData is tested by TestErrorBoundedRemesh)
+  {
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 } }, {}); // points, no cells
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty() && f->GetOutput()->GetNumberOfPoints() == 0);
+  }
+  {
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 } }, {});
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType l[2] = { 0, 1 };
+    lines->InsertNextCell(2, l);
+    pd->SetLines(lines);
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty() && log.mentions(log.Warnings, "line cell"));
+    CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+  }
+  {
+    // a cell naming a point that does not exist: an error, not a crash
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 1, 2 }, { 0, 2, 5 } });
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.mentions(log.Errors, "do not exist, e.g. point 5"));
+    CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+  }
+}
+
+TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
+{
+  // icosahedron (all angles 60 degrees) with the default settings, simplification included
+  vtkNew<vtkPlatonicSolidSource> ico;
+  ico->SetSolidTypeToIcosahedron();
+  ico->Update();
+  auto pd = makePolyData(pointsOf(ico->GetOutput()), polysOf(ico->GetOutput()));
+  vtkNew<vtkDoubleArray> val;
+  val->SetName("Value");
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    val->InsertNextValue(std::sin(3.0 * i));
+  pd->GetPointData()->AddArray(val);
+  Log log;
+  auto f = run(pd, log);
+  CHECK(log.Errors.empty() && log.Warnings.empty());
+  CHECK_MSG(sameGeometry(f->GetOutput(), pd), "the icosahedron changed");
+  auto out = f->GetOutput()->GetPointData()->GetArray("Value");
+  double worst = out ? 0 : 1;
+  for (vtkIdType i = 0; out && i < pd->GetNumberOfPoints(); ++i)
+    worst = std::max(worst, std::abs(out->GetTuple1(i) - val->GetValue(i)));
+  CHECK_MSG(worst < 1e-12, std::to_string(worst));
+  // an open patch of equilateral triangles
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::vector<vtkIdType>> t;
+  const int n = 6;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      p.push_back({ i + 0.5 * j, j * std::sqrt(0.75), 0.0 });
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      t.push_back({ a, b, c });
+      t.push_back({ b, d, c });
+    }
+  auto patch = makePolyData(p, t);
+  Log log2;
+  auto g = run(patch, log2, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(59); });
+  CHECK(log2.Errors.empty() && log2.Warnings.empty());
+  CHECK_MSG(sameGeometry(g->GetOutput(), patch), "the equilateral patch changed");
+  // theta = 0: every mesh is perfect, also one with needles
+  auto uv = bareMesh("sphere_uv.vtp");
+  Log log3;
+  auto h = run(uv, log3, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(0); });
+  CHECK(log3.Errors.empty());
+  CHECK_MSG(sameGeometry(h->GetOutput(), uv), "theta = 0 changed the mesh");
+}
+
+// ================================================================================================
+// Equivariance: translating or uniformly scaling the input transforms the output
+TEST_CASE(EquivarianceUnderTranslationAndScaling)
+{
+  auto base = bareMesh("sphere_uv.vtp");
+  Log log;
+  auto f0 = run(base, log);
+  vtkPolyData* out0 = f0->GetOutput();
+  const double delta0 = f0->GetAbsoluteErrorBound();
+  struct Case
+  {
+    double Scale;
+    double Shift[3];
+    bool Exact; // power of two, no shift: bit for bit
+    const char* Name;
+  };
+  const Case cases[] = {
+    { 8.0, { 0, 0, 0 }, true, "x 2^3" },
+    { std::ldexp(1.0, -30), { 0, 0, 0 }, true, "x 2^-30" },
+    { std::ldexp(1.0, 40), { 0, 0, 0 }, true, "x 2^40" },
+    { 1.0, { 10, -3, 7 }, false, "+ (10, -3, 7)" },
+    { 1.0, { 1e9, 1e9, -1e9 }, false, "+ 1e9" },
+    { 1e-9, { 0, 0, 0 }, false, "x 1e-9" },
+    { 1000.0, { 0, 0, 0 }, false, "x 1000" },
+  };
+  for (const auto& c : cases)
+  {
+    const std::string what = std::string("transformed ") + c.Name;
+    auto moved = transformed(base, c.Scale, c.Shift);
+    Log l;
+    auto f = run(moved, l);
+    CHECK_MSG(l.Errors.empty(), what);
+    vtkPolyData* out = f->GetOutput();
+    CHECK_MSG(std::abs(f->GetAbsoluteErrorBound() - c.Scale * delta0) <= 1e-6 * c.Scale * delta0, what);
+    if (c.Exact)
+    {
+      const double zero[3] = { 0, 0, 0 };
+      auto expected = transformed(out0, c.Scale, zero);
+      CHECK_MSG(sameGeometry(out, expected), what + ": not the scaled output bit for bit");
+      continue;
+    }
+    // the guarantees on the transformed run, a similar vertex count, and the back-transformed output
+    // within twice the bound of the original output (both are within the bound of the input)
+    checkValid(f, moved, what);
+    CHECK_MSG(f->GetReachedMinimumAngle() == f0->GetReachedMinimumAngle(), what);
+    const double n0 = static_cast<double>(out0->GetNumberOfPoints());
+    CHECK_MSG(std::abs(out->GetNumberOfPoints() - n0) <= 0.05 * n0,
+      what + ": " + std::to_string(out->GetNumberOfPoints()) + " vertices for " + std::to_string(n0));
+    const double back[3] = { -c.Shift[0] / c.Scale, -c.Shift[1] / c.Scale, -c.Shift[2] / c.Scale };
+    auto returned = transformed(out, 1.0 / c.Scale, back);
+    const double d = std::max(sampledDistance(returned, out0, 4), sampledDistance(out0, returned, 4));
+    CHECK_MSG(d <= 2 * delta0, what + ": " + std::to_string(d / delta0) + " bounds from the original");
+    std::printf("%s: %lld vertices (untransformed %lld), distance to the original output %.3f bounds\n",
+      what.c_str(), static_cast<long long>(out->GetNumberOfPoints()),
+      static_cast<long long>(out0->GetNumberOfPoints()), d / delta0);
+  }
+}
+
+// ================================================================================================
+// Data preservation
+double linear(const double x[3])
+{
+  return 2 * x[0] - 3 * x[1] + 0.5 * x[2] + 1;
+}
+
+TEST_CASE(ArraysPointDataInterpolated)
+{
+  // a linear function is reproduced at every output vertex within |gradient| x delta: the value at
+  // the closest input point is exact, and the vertex is within delta of it. The soup case checks
+  // that values are read through the input's own point ids, not the welded ones.
+  auto base = bareMesh("sphere_uv.vtp");
+  for (bool soup : { false, true })
+  {
+    auto pd = soup ? soupOf(base) : base;
+    const vtkIdType np = pd->GetNumberOfPoints();
+    vtkNew<vtkDoubleArray> lin;
+    lin->SetName("Linear");
+    vtkNew<vtkFloatArray> vec;
+    vec->SetName("Vector");
+    vec->SetNumberOfComponents(3);
+    vtkNew<vtkIntArray> ints;
+    ints->SetName("Integer");
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      double x[3];
+      pd->GetPoint(i, x);
+      lin->InsertNextValue(linear(x));
+      vec->InsertNextTuple3(x[0], x[1] + x[2], 1 - x[0]);
+      ints->InsertNextValue(static_cast<int>(std::lround(1000 * x[0])));
+    }
+    pd->GetPointData()->AddArray(lin);
+    pd->GetPointData()->SetVectors(vec);
+    pd->GetPointData()->AddArray(ints);
+    Log log;
+    auto f = run(pd, log);
+    CHECK(log.Errors.empty() && log.Warnings.empty());
+    vtkPolyData* out = f->GetOutput();
+    const double delta = f->GetAbsoluteErrorBound();
+    auto ol = out->GetPointData()->GetArray("Linear");
+    auto ov = out->GetPointData()->GetVectors();
+    auto oi = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("Integer"));
+    CHECK(ol && ov && oi);
+    if (!(ol && ov && oi))
+      continue;
+    CHECK(std::string(ov->GetName()) == "Vector" && ov->GetNumberOfComponents() == 3);
+    double worstLin = 0, worstVec = 0, worstInt = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3], v[3];
+      out->GetPoint(i, x);
+      worstLin = std::max(worstLin, std::abs(ol->GetTuple1(i) - linear(x)));
+      ov->GetTuple(i, v);
+      worstVec = std::max({ worstVec, std::abs(v[0] - x[0]), std::abs(v[1] - x[1] - x[2]),
+        std::abs(v[2] - 1 + x[0]) });
+      worstInt = std::max(worstInt, std::abs(oi->GetValue(i) - 1000 * x[0]));
+    }
+    const double gradient = std::sqrt(4 + 9 + 0.25);
+    CHECK_MSG(worstLin <= gradient * delta * (1 + 1e-6), std::to_string(worstLin / delta));
+    CHECK_MSG(worstVec <= std::sqrt(2.0) * delta * (1 + 1e-6) + 1e-6, std::to_string(worstVec / delta));
+    CHECK_MSG(worstInt <= 1000 * delta + 1.0, std::to_string(worstInt)); // rounded twice
+  }
+}
+
+TEST_CASE(ArraysCellDataFromClosestCell)
+{
+  auto pd = bareMesh("sphere_uv.vtp");
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  vtkNew<vtkStringArray> names;
+  names->SetName("Name");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    ids->InsertNextValue(c);
+    names->InsertNextValue("cell " + std::to_string(c));
+  }
+  pd->GetCellData()->AddArray(ids);
+  pd->GetCellData()->AddArray(names);
+  Log log;
+  auto f = run(pd, log);
+  CHECK(log.Errors.empty() && log.Warnings.empty());
+  vtkPolyData* out = f->GetOutput();
+  checkCellIds(pd, out, "InputCell", "sphere");
+  auto on = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("Name"));
+  auto oi = out->GetCellData()->GetArray("InputCell");
+  CHECK(on && oi);
+  bool agree = on && oi;
+  for (vtkIdType c = 0; agree && c < out->GetNumberOfCells(); ++c)
+    agree = on->GetValue(c) == "cell " + std::to_string(static_cast<vtkIdType>(oi->GetTuple1(c)));
+  CHECK(agree);
+  // the filter's own arrays are still there and the active scalars
+  CHECK(out->GetCellData()->GetScalars() &&
+    std::string(out->GetCellData()->GetScalars()->GetName()) == "MinimumAngle");
+}
+
+TEST_CASE(ArraysThatCannotBeCarriedAreNamed)
+{
+  auto pd = bareMesh("hemisphere.vtp");
+  const vtkIdType np = pd->GetNumberOfPoints(), nc = pd->GetNumberOfCells();
+  vtkNew<vtkStringArray> tag;
+  tag->SetName("Tag");
+  vtkNew<vtkDoubleArray> ok, shortArray;
+  ok->SetName("Kept");
+  shortArray->SetName("Short");
+  shortArray->SetNumberOfTuples(np / 2);
+  shortArray->Fill(1.0);
+  vtkNew<vtkIdTypeArray> gids;
+  gids->SetName("Gid");
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    tag->InsertNextValue("p");
+    ok->InsertNextValue(1.5);
+    gids->InsertNextValue(i);
+  }
+  pd->GetPointData()->AddArray(tag);
+  pd->GetPointData()->AddArray(ok);
+  pd->GetPointData()->AddArray(shortArray);
+  pd->GetPointData()->SetGlobalIds(gids);
+  vtkNew<vtkDoubleArray> clash; // same name as the filter's own cell array
+  clash->SetName("MinimumAngle");
+  clash->SetNumberOfTuples(nc);
+  clash->Fill(-1.0);
+  pd->GetCellData()->AddArray(clash);
+  vtkNew<vtkStringArray> provenance;
+  provenance->SetName("Provenance");
+  provenance->InsertNextValue("scanner 7");
+  pd->GetFieldData()->AddArray(provenance);
+  vtkNew<vtkDoubleArray> stale; // same name as a summary value
+  stale->SetName("ElapsedSeconds");
+  stale->InsertNextValue(-1);
+  pd->GetFieldData()->AddArray(stale);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK(log.Warnings.size() == 2);
+  CHECK(log.mentions(log.Warnings, "not carried to the output: point array Tag"));
+  CHECK(log.mentions(log.Warnings, "point array Short"));
+  CHECK(log.mentions(log.Warnings, "point array Gid"));
+  CHECK(!log.mentions(log.Warnings, "Kept"));
+  CHECK(log.mentions(log.Warnings, "replaced by the filter's own of the same name: cell array MinimumAngle, field array ElapsedSeconds"));
+  vtkPolyData* out = f->GetOutput();
+  CHECK(!out->GetPointData()->GetAbstractArray("Tag") && !out->GetPointData()->GetAbstractArray("Short"));
+  CHECK(out->GetPointData()->GetArray("Kept") != nullptr);
+  auto ma = out->GetCellData()->GetArray("MinimumAngle");
+  double amin = 180;
+  for (vtkIdType c = 0; ma && c < ma->GetNumberOfTuples(); ++c)
+    amin = std::min(amin, ma->GetTuple1(c));
+  CHECK(ma && std::abs(amin - minimumAngleOf(out)) < 1e-6);
+  CHECK(out->GetFieldData()->GetAbstractArray("Provenance") != nullptr);
+  CHECK(field(out, "ElapsedSeconds") >= 0);
+}
+
+TEST_CASE(ArraysSwitchedOff)
+{
+  auto pd = sphere(14); // with its normals
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    ids->InsertNextValue(c);
+  pd->GetCellData()->AddArray(ids);
+  vtkNew<vtkStringArray> provenance;
+  provenance->SetName("Provenance");
+  provenance->InsertNextValue("x");
+  pd->GetFieldData()->AddArray(provenance);
+  Log log;
+  auto on = run(pd, log);
+  CHECK(on->GetOutput()->GetPointData()->GetNormals() != nullptr);
+  auto off = run(pd, log, [](vtkErrorBoundedRemesh* r) { r->PassInputArraysOff(); });
+  CHECK(log.Errors.empty() && log.Warnings.empty());
+  vtkPolyData* out = off->GetOutput();
+  CHECK(out->GetPointData()->GetNumberOfArrays() == 0);
+  CHECK(out->GetCellData()->GetNumberOfArrays() == 2);
+  CHECK(out->GetCellData()->GetArray("MinimumAngle") && out->GetCellData()->GetArray("ApproximationError"));
+  CHECK(!out->GetFieldData()->GetAbstractArray("Provenance"));
+  CHECK(out->GetFieldData()->GetArray("AchievedMaximumError") != nullptr);
+  CHECK(sameGeometry(out, on->GetOutput())); // the arrays do not change the remesh
+}
+
+// ================================================================================================
+// Faults
+TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
+{
+  auto input = bareMesh("genus2.vtp");
+  Log log;
+  auto t0 = Clock::now();
+  auto full = run(input, log);
+  const double fullTime = seconds(t0);
+  CHECK(log.Errors.empty());
+  // abort in each phase: simplification, angle pass, final relocation (see ebr::remesh's progress)
+  for (double at : { 0.1, 0.5, 0.95 })
+  {
+    Log l;
+    Clock::time_point requested;
+    bool set = false;
+    vtkNew<vtkCallbackCommand> cb;
+    struct State
+    {
+      double At;
+      bool* Set;
+      Clock::time_point* When;
+    } state{ at, &set, &requested };
+    cb->SetClientData(&state);
+    cb->SetCallback([](vtkObject* caller, unsigned long, void* cd, void* calldata) {
+      auto* s = static_cast<State*>(cd);
+      const double progress = *static_cast<double*>(calldata);
+      if (!*s->Set && progress >= s->At && progress < 1.0)
+      {
+        *s->Set = true;
+        *s->When = Clock::now();
+        vtkAlgorithm::SafeDownCast(caller)->SetAbortExecute(1);
+      }
+    });
+    auto start = Clock::now();
+    auto f = run(input, l, [&](vtkErrorBoundedRemesh* r) { r->AddObserver(vtkCommand::ProgressEvent, cb); });
+    const double total = seconds(start);
+    const std::string what = "abort at " + std::to_string(at);
+    CHECK_MSG(set, what + ": progress never got there");
+    if (!set)
+      continue;
+    const double after = std::chrono::duration<double>(Clock::now() - requested).count();
+    std::printf("%s: returned %.3f s after the request, run %.3f s, full run %.3f s\n", what.c_str(),
+      after, total, fullTime);
+    CHECK_MSG(after <= 0.25 * fullTime, what + ": " + std::to_string(after) + " s after the request");
+    CHECK(l.Errors.empty());
+    CHECK(l.mentions(l.Warnings, "aborted"));
+    const Topology t = checkValid(f, input, what);
+    const Topology ti = topologyOf(input);
+    CHECK(t.Euler == ti.Euler && t.Components == ti.Components && t.BoundaryLoops == ti.BoundaryLoops);
+    // the flag is the caller's (VTK 9.2 of ParaView 5.11 and later leave it set): cleared, the next
+    // run gives the full result
+    CHECK(f->GetAbortExecute());
+    if (at != 0.5)
+      continue;
+    f->SetAbortExecute(0);
+    f->RemoveAllObservers();
+    f->Modified();
+    f->Update();
+    CHECK_MSG(sameGeometry(f->GetOutput(), full->GetOutput()), what + ": the rerun differs");
+  }
+}
+
+TEST_CASE(FaultsThreadsGiveTheSequentialResults)
+{
+  const char* names[] = { "sphere_uv.vtp", "hemisphere.vtp", "genus2.vtp", "spot.ply" };
+  constexpr int N = 4;
+  std::vector<vtkSmartPointer<vtkPolyData>> inputs;
+  for (const char* n : names)
+  {
+    auto pd = bareMesh(n);
+    vtkNew<vtkDoubleArray> lin;
+    lin->SetName("Linear");
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      pd->GetPoint(i, x);
+      lin->InsertNextValue(linear(x));
+    }
+    pd->GetPointData()->AddArray(lin);
+    inputs.push_back(pd);
+  }
+  auto make = [&](int i, Log& log) {
+    auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+    log.watch(f);
+    f->SetInputData(inputs[i]);
+    return f;
+  };
+  Log seqLog[N], parLog[N];
+  std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> seq, par;
+  auto t0 = Clock::now();
+  for (int i = 0; i < N; ++i)
+  {
+    seq.push_back(make(i, seqLog[i]));
+    seq.back()->Update();
+  }
+  const double sequential = seconds(t0);
+  for (int i = 0; i < N; ++i)
+    par.push_back(make(i, parLog[i]));
+  t0 = Clock::now();
+  std::vector<std::thread> threads;
+  for (int i = 0; i < N; ++i)
+    threads.emplace_back([&par, i]() { par[i]->Update(); });
+  for (auto& t : threads)
+    t.join();
+  std::printf("%d meshes: sequential %.2f s, in %d threads %.2f s\n", N, sequential, N, seconds(t0));
+  for (int i = 0; i < N; ++i)
+  {
+    vtkPolyData *a = seq[i]->GetOutput(), *b = par[i]->GetOutput();
+    CHECK_MSG(a->GetNumberOfPolys() > 0, names[i]);
+    CHECK_MSG(sameGeometry(a, b), std::string(names[i]) + ": threaded run differs");
+    CHECK_MSG(sameArray(a->GetCellData()->GetArray("ApproximationError"),
+                b->GetCellData()->GetArray("ApproximationError")),
+      names[i]);
+    CHECK_MSG(sameArray(a->GetPointData()->GetArray("Linear"), b->GetPointData()->GetArray("Linear")), names[i]);
+    CHECK_MSG(seqLog[i].Warnings.size() == parLog[i].Warnings.size(), names[i]);
+  }
+  // two instances on one shared input object
+  Log l1, l2;
+  auto s1 = make(0, l1), s2 = make(0, l2);
+  std::thread a([&]() { s1->Update(); }), b([&]() { s2->Update(); });
+  a.join();
+  b.join();
+  CHECK(sameGeometry(s1->GetOutput(), seq[0]->GetOutput()));
+  CHECK(sameGeometry(s2->GetOutput(), seq[0]->GetOutput()));
+}
+
+TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
+{
+  // (the core's vertex cap is tested by TestCoreRemesh; here the adapter's messages and the output)
+  auto input = bareMesh("sphere_uv.vtp");
+  {
+    Log log;
+    auto f = run(input, log, [](vtkErrorBoundedRemesh* r) {
+      r->InitialSimplificationOff();
+      r->SetMaximumNumberOfIterations(5);
+    });
+    CHECK(log.Errors.empty());
+    CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfIterations"), all(log.Warnings));
+    const Topology t = checkValid(f, input, "iteration cap");
+    CHECK(t.Euler == 2 && t.Components == 1);
+    CHECK(!f->GetReachedMinimumAngle());
+  }
+  {
+    // the CAD cylinder needs many splits (96 vertices become about 380)
+    auto cad = bareMesh("cylinder_cad.vtp");
+    const int cap = 110;
+    Log log;
+    auto f = run(cad, log, [cap](vtkErrorBoundedRemesh* r) { r->SetMaximumNumberOfVertices(cap); });
+    CHECK(log.Errors.empty());
+    CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfVertices"), all(log.Warnings));
+    CHECK(f->GetOutput()->GetNumberOfPoints() <= cap);
+    CHECK(!f->GetReachedMinimumAngle());
+    const Topology t = checkValid(f, cad, "vertex cap");
+    CHECK(t.Euler == 2 && t.Components == 1);
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  return testing_ebr::runAll(argc, argv);
+}
