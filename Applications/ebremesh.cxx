@@ -2,7 +2,8 @@
 // ebremesh: command-line front end of vtkErrorBoundedRemesh.
 //
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
-//            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--quiet]
+//            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification]
+//            [--keep-duplicate-points] [--no-input-arrays] [--quiet]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
@@ -53,6 +54,9 @@ const char* Usage =
   "  --max-error-abs DIST     error bound as an absolute distance (overrides --max-error)\n"
   "  --stats FILE.json        write the run summary as JSON\n"
   "  --no-simplification      skip the initial simplification pass (change only bad regions)\n"
+  "  --keep-duplicate-points  do not weld points with identical coordinates (STL files are\n"
+  "                           triangle soups: welding makes them one surface)\n"
+  "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
 
@@ -111,7 +115,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> positional;
   double minAngle = 30.0, maxErrorPercent = 0.2, maxErrorAbs = -1.0;
   std::string statsPath;
-  bool quiet = false, simplify = true;
+  bool quiet = false, simplify = true, weld = true, arrays = true;
   for (int i = 1; i < argc; ++i)
   {
     std::string a = argv[i];
@@ -147,6 +151,10 @@ int main(int argc, char* argv[])
       quiet = true;
     else if (a == "--no-simplification")
       simplify = false;
+    else if (a == "--keep-duplicate-points")
+      weld = false;
+    else if (a == "--no-input-arrays")
+      arrays = false;
     else if (a.size() > 1 && a[0] == '-' && a[1] == '-')
     {
       std::cerr << "ebremesh: unknown option " << a << "\n" << Usage;
@@ -220,7 +228,8 @@ int main(int argc, char* argv[])
   {
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(inPath.c_str());
-    r->MergingOn(); // STL stores every triangle on its own: weld to get a surface
+    // STL stores every triangle with its own points; the filter welds them (--keep-duplicate-points)
+    r->MergingOff();
     reader = r;
   }
   else
@@ -257,6 +266,8 @@ int main(int argc, char* argv[])
     remesh->SetMaximumHausdorffDistance(maxErrorPercent / 100.0);
   }
   remesh->SetInitialSimplification(simplify);
+  remesh->SetWeldDuplicatePoints(weld);
+  remesh->SetPassInputArrays(arrays);
   MessageLog log, pipelineLog;
   log.watch(remesh);
   pipelineLog.watch(remesh->GetExecutive()); // its generic "returned failure" dump adds nothing

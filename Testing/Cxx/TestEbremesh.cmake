@@ -46,6 +46,16 @@ foreach(ext vtp vtk stl obj)
   endif()
 endforeach()
 expect_exit(0 "${EBREMESH}" "${WORK}/again.stl" "${WORK}/from_stl.vtp" --max-error-abs 0.01 --quiet)
+# an STL file is a triangle soup: welded by default it is one closed surface; kept apart, every
+# triangle is its own piece (more output points than triangles)
+expect_exit(0 "${EBREMESH}" "${WORK}/again.stl" "${WORK}/soup.vtk" --keep-duplicate-points --no-input-arrays
+  --stats "${WORK}/soup.json" --quiet)
+file(READ "${WORK}/soup.json" js_soup)
+string(JSON soup_v GET "${js_soup}" output_vertices)
+string(JSON soup_f GET "${js_soup}" output_faces)
+if(NOT soup_v GREATER soup_f)
+  message(FATAL_ERROR "--keep-duplicate-points: ${soup_v} vertices for ${soup_f} faces, expected a soup")
+endif()
 
 # errors: usage 2, unreadable or invalid input 1
 expect_exit(2 "${EBREMESH}")
