@@ -74,9 +74,13 @@
  * output arrays (cell or field data), the filter's own wins, with a warning.
  *
  * Aborting (SetAbortExecute from a progress observer, or ParaView's abort button) stops the run at
- * the next check, within a fraction of a second, and the output is the valid mesh reached so far:
- * every operator applied so far was certified, so it is 2-manifold, of the input's topology and
- * within the bound; the arrays are written for it, and a warning says it was aborted. A run that
+ * the next check (milliseconds), and the output is the valid mesh reached so far: every operator
+ * applied so far was certified, so it is 2-manifold, of the input's topology and within the bound;
+ * its ApproximationError values are the certificates as they stood (not refined), the arrays are
+ * written, and a warning says it was aborted. The flag is not cleared by the filter (nor, from
+ * ParaView 5.11's VTK on, by the pipeline): clear it before the next run. With VTK 9.3 or later
+ * the filter asks CheckAbort(), and VTK's executive then replaces the output of an aborted filter
+ * by an empty one flagged ABORTED. A run that
  * hits MaximumNumberOfVertices or MaximumNumberOfIterations warns, naming the property, and returns
  * the valid mesh reached. Separate filter instances may run in parallel threads (each on its own
  * input); they give the results of sequential runs bit for bit.

@@ -1832,7 +1832,7 @@ void Remesher::finalRelocation()
 
 // ================================================================================================
 // Phase 5: output. Seam copies (locked vertices with one input id) become one point again. The
-// reported errors are the certificates refined to 5% of delta.
+// reported errors are the certificates refined to 5% of delta (unrefined after an abort).
 void Remesher::extract()
 {
   std::vector<int> map(M.vertexCapacity(), Invalid);
@@ -1872,9 +1872,12 @@ void Remesher::extract()
     double a = faceMinAngle(f);
     Res.faceMinAngle.push_back(a);
     omin = std::min(omin, a);
-    double e = boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), VI[fv[0]],
-      VI[fv[1]], VI[fv[2]], Inf, tol);
-    e = std::min(e, FErr[f]);
+    // after an abort the certificates are reported as they stand (valid, less tight): refining them
+    // would cost as much as a phase on a large mesh
+    double e = FErr[f];
+    if (!Aborted)
+      e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
+        VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol));
     Res.faceError.push_back(e);
     r2i = std::max(r2i, e);
     if (a < Theta - 1e-9)
@@ -1886,6 +1889,11 @@ void Remesher::extract()
   std::vector<int> wit;
   for (size_t t = 0; t < InT.size(); ++t)
   {
+    if (Aborted)
+    {
+      i2r = std::max(i2r, InErr[t]);
+      continue;
+    }
     cands.clear();
     ++FaceStampNow;
     for (int w : InWit[t])

@@ -1019,7 +1019,7 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     const double after = std::chrono::duration<double>(Clock::now() - requested).count();
     std::printf("%s: returned %.3f s after the request, run %.3f s, full run %.3f s\n", what.c_str(),
       after, total, fullTime);
-    CHECK_MSG(after <= 0.25 * fullTime, what + ": " + std::to_string(after) + " s after the request");
+    CHECK_MSG(after <= 0.1 * fullTime, what + ": " + std::to_string(after) + " s after the request");
     CHECK(l.Errors.empty());
     CHECK(l.mentions(l.Warnings, "aborted"));
     const Topology t = checkValid(f, input, what);
