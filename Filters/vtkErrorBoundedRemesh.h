@@ -47,7 +47,8 @@
  *    surface's bounding box (added back on output) and has no absolute tolerances, so a translated
  *    or uniformly scaled input gives the correspondingly transformed output: bit for bit when the
  *    scale is a power of two and the translation zero; otherwise the guarantees hold on the
- *    transformed run and the output differs by rounding-level decisions only (see ROBUSTNESS.md).
+ *    transformed run and its output is close to the transformed output (docs/ROBUSTNESS.md says
+ *    what is tested: within twice the bound, vertex count within 5%).
  *  - A MinimumAngle or MaximumHausdorffDistance that is NaN, or an error bound that is not a
  *    positive finite distance (0, or relative and overflowing), is an error; the setters clamp to
  *    the documented ranges. A bound larger than the surface is accepted.
@@ -82,8 +83,8 @@
  * the filter asks CheckAbort(), and VTK's executive then replaces the output of an aborted filter
  * by an empty one flagged ABORTED. A run that
  * hits MaximumNumberOfVertices or MaximumNumberOfIterations warns, naming the property, and returns
- * the valid mesh reached. Separate filter instances may run in parallel threads (each on its own
- * input); they give the results of sequential runs bit for bit.
+ * the valid mesh reached. Separate filter instances may run in parallel threads (on their own
+ * inputs or on one shared input); they give the results of sequential runs bit for bit.
  *
  * @warning The minimum angle is a goal, the error bound is a guarantee. Where the angle cannot be
  * reached within the bound and the caps, the filter stops cleanly, warns, and the `MinimumAngle` array
