@@ -313,21 +313,64 @@ int vtkErrorBoundedRemesh::RequestData(
     vtkWarningMacro(<< "Dropped " << nVerts << " vertex cell(s) and " << nLines
                     << " line cell(s): only surfaces are remeshed.");
   }
+  // Every point a polygon or strip names must exist and, being surface, be finite: checked before
+  // any triangulation sees the coordinates.
+  std::vector<char> used(static_cast<size_t>(np), 0);
+  {
+    vtkIdType badIds = 0, badIdExample = -1;
+    for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+    {
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+      {
+        vtkIdType n;
+        const vtkIdType* ids;
+        it->GetCurrentCell(n, ids);
+        for (vtkIdType k = 0; k < n; ++k)
+          if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
+          {
+            if (badIds++ == 0)
+              badIdExample = ids[k];
+          }
+          else if (n >= 3)
+            used[ids[k]] = 1;
+      }
+    }
+    if (badIds > 0)
+    {
+      vtkErrorMacro(<< badIds << " cell corner(s) name points that do not exist, e.g. point "
+                    << badIdExample << " (the input has " << np << " points).");
+      return 0;
+    }
+  }
+  std::vector<ebr::Vec3> pts(static_cast<size_t>(np), ebr::Vec3::Zero());
+  {
+    vtkIdType badPoints = 0, badExample = -1;
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      if (!used[i])
+        continue; // not surface: ignored, whatever its coordinates
+      double x[3];
+      input->GetPoint(i, x);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        if (badPoints++ == 0)
+          badExample = i;
+      }
+      pts[i] = ebr::Vec3(x[0], x[1], x[2]);
+    }
+    if (badPoints > 0)
+    {
+      vtkErrorMacro(<< badPoints << " point(s) of the surface have NaN or infinite coordinates, e.g. point "
+                    << badExample << "; remove or fix them before remeshing.");
+      return 0;
+    }
+  }
   Surface surf;
   surf.Tris.reserve(static_cast<size_t>(nPolys));
-  vtkIdType polygons = 0, shortPolys = 0, badIds = 0, badIdExample = -1;
+  vtkIdType polygons = 0, shortPolys = 0;
   {
     // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
-    auto validIds = [&](vtkIdType n, const vtkIdType* ids) {
-      for (vtkIdType k = 0; k < n; ++k)
-        if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
-        {
-          if (badIds++ == 0)
-            badIdExample = ids[k];
-          return false;
-        }
-      return true;
-    };
     vtkNew<vtkIdList> local;
     vtkNew<vtkPolygon> polygon;
     auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
@@ -337,8 +380,6 @@ int vtkErrorBoundedRemesh::RequestData(
       vtkIdType n;
       const vtkIdType* ids;
       it->GetCurrentCell(n, ids);
-      if (!validIds(n, ids))
-        continue;
       if (n < 3)
       {
         ++shortPolys;
@@ -369,8 +410,6 @@ int vtkErrorBoundedRemesh::RequestData(
       vtkIdType n;
       const vtkIdType* ids;
       st->GetCurrentCell(n, ids);
-      if (!validIds(n, ids))
-        continue;
       // every other triangle of a strip turns the other way round
       for (vtkIdType k = 0; k + 2 < n; ++k)
         if (k % 2 == 0)
@@ -379,12 +418,6 @@ int vtkErrorBoundedRemesh::RequestData(
           surf.add(cell, ids[k + 1], ids[k], ids[k + 2]);
     }
   }
-  if (badIds > 0)
-  {
-    vtkErrorMacro(<< badIds << " cell(s) use points that do not exist, e.g. point " << badIdExample
-                  << " (the input has " << np << " points).");
-    return 0;
-  }
   if (shortPolys > 0)
   {
     vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) with fewer than three points.");
@@ -392,33 +425,6 @@ int vtkErrorBoundedRemesh::RequestData(
   if (polygons > 0 || nStrips > 0)
   {
     vtkDebugMacro(<< "Triangulated " << polygons << " polygon(s) and " << nStrips << " strip(s).");
-  }
-  std::vector<ebr::Vec3> pts(static_cast<size_t>(np), ebr::Vec3::Zero());
-  std::vector<char> used(static_cast<size_t>(np), 0);
-  for (const auto& t : surf.Tris)
-    for (int v : t)
-      used[v] = 1;
-  {
-    vtkIdType badPoints = 0, badExample = -1;
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      if (!used[i])
-        continue; // not surface: ignored, whatever its coordinates
-      double x[3];
-      input->GetPoint(i, x);
-      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-      {
-        if (badPoints++ == 0)
-          badExample = i;
-      }
-      pts[i] = ebr::Vec3(x[0], x[1], x[2]);
-    }
-    if (badPoints > 0)
-    {
-      vtkErrorMacro(<< badPoints << " point(s) of the surface have NaN or infinite coordinates, e.g. point "
-                    << badExample << "; remove or fix them before remeshing.");
-      return 0;
-    }
   }
 
   // 2. weld exact duplicates (lowest id kept), then drop triangles that repeat a point or a triangle
@@ -518,6 +524,13 @@ int vtkErrorBoundedRemesh::RequestData(
                   << " triangle(s) without extent); there is nothing to remesh.");
     return 0;
   }
+  if (!std::isfinite(diag))
+  {
+    vtkErrorMacro(<< "The surface is too large for double precision: its bounding-box diagonal "
+                     "overflows (coordinates up to "
+                  << std::max({ -lo[0], -lo[1], -lo[2], hi[0], hi[1], hi[2] }) << ").");
+    return 0;
+  }
   const double delta = this->HausdorffDistanceMode == ABSOLUTE_DISTANCE
     ? this->MaximumHausdorffDistance
     : this->MaximumHausdorffDistance * diag;
@@ -531,9 +544,11 @@ int vtkErrorBoundedRemesh::RequestData(
     return 0;
   }
   this->AbsoluteErrorBound = delta;
-  // The centre is a midpoint of floating-point numbers of the box, so p - centre is exact for the
-  // points near it, and scaling the input by a power of two scales it exactly.
-  const ebr::Vec3 centre(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]));
+  // Local coordinates: p - centre is exact wherever p is within a factor two of the centre
+  // (Sterbenz), so a surface far from the origin loses nothing more; halves of the box's corners,
+  // the centre scales exactly with a power-of-two scaling of the input.
+  const ebr::Vec3 centre(
+    0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]);
   for (vtkIdType i = 0; i < np; ++i)
     pts[i] = used[i] ? ebr::Vec3(pts[i] - centre) : ebr::Vec3::Zero();
   vtkNew<vtkPolyData> surface;
