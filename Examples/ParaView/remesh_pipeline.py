@@ -43,11 +43,11 @@ SaveData(a.output, proxy=remesh)
 
 out = servermanager.Fetch(remesh)
 fd = out.GetFieldData()
-summary = {fd.GetArrayName(i): fd.GetArray(i).GetValue(0) for i in range(fd.GetNumberOfArrays())}
+# the summary values are numeric arrays; field data carried over from the input may hold others
 for k in ("InputMinimumAngle", "AchievedMinimumAngle", "AchievedMaximumError", "HausdorffDistanceBound",
           "InputVertices", "OutputVertices"):
-    if k in summary:
-        print("%-24s %g" % (k, summary[k]))
+    if fd.GetArray(k) is not None:
+        print("%-24s %g" % (k, fd.GetArray(k).GetValue(0)))
 print("ReachedMinimumAngle      %d" % remesh.GetPropertyValue("ReachedMinimumAngle"))
 print("wrote", a.output)
 err = out.GetCellData().GetArray("ApproximationError").GetRange()[1]
