@@ -2089,7 +2089,7 @@ void Remesher::finalRelocation()
 
 // ================================================================================================
 // Phase 5: output. Seam copies (locked vertices with one input id) become one point again. The
-// reported errors are the certificates refined to 5% of delta.
+// reported errors are the certificates refined to 5% of delta (unrefined after an abort).
 void Remesher::extract()
 {
   std::vector<int> map(M.vertexCapacity(), Invalid);
@@ -2129,9 +2129,12 @@ void Remesher::extract()
     double a = faceMinAngle(f);
     Res.faceMinAngle.push_back(a);
     omin = std::min(omin, a);
-    double e = boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), VI[fv[0]],
-      VI[fv[1]], VI[fv[2]], Inf, tol);
-    e = std::min(e, FErr[f]);
+    // after an abort the certificates are reported as they stand (valid, less tight): refining them
+    // would cost as much as a phase on a large mesh
+    double e = FErr[f];
+    if (!Aborted)
+      e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
+        VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol));
     Res.faceError.push_back(e);
     r2i = std::max(r2i, e);
     if (a < Theta - 1e-9)
@@ -2143,6 +2146,11 @@ void Remesher::extract()
   std::vector<int> wit;
   for (size_t t = 0; t < InT.size(); ++t)
   {
+    if (Aborted)
+    {
+      i2r = std::max(i2r, InErr[t]);
+      continue;
+    }
     cands.clear();
     ++FaceStampNow;
     for (int w : InWit[t])
@@ -2279,7 +2287,19 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
     res.stats.reachedMinAngle = true;
     return res;
   }
-  Remesher r(points, tris, query, options, res);
+  // An input whose every angle is already at least theta needs no change: the angle pass finds no
+  // work, and the simplification and final relocation, which would change the whole surface, are
+  // skipped, so the output is the input (validated, consistently oriented, unused points left out).
+  Options opt = options;
+  bool perfect = true;
+  for (size_t i = 0; perfect && i < tris.size(); ++i)
+    perfect = minAngle(points[tris[i][0]], points[tris[i][1]], points[tris[i][2]]) >= opt.minAngle;
+  if (perfect)
+  {
+    opt.initialSimplification = false;
+    opt.finalRelocation = false;
+  }
+  Remesher r(points, tris, query, opt, res);
   res.ok = r.run();
   return res;
 }
