@@ -101,16 +101,19 @@ struct Cand
   int Ref; // >= 0 existing face id, < 0 -(k+1) index into Proposal::Tris
   Vec3 Center = Vec3::Zero();
   double Radius = 0; // bounding sphere, to skip candidates that cannot be within the bound
+  PreparedTriangle T; // for the many distance evaluations of one certificate
   Cand(const Vec3& a, const Vec3& b, const Vec3& c, int ref)
     : A(a)
     , B(b)
     , C(c)
     , Ref(ref)
+    , T(a, b, c)
   {
     Center = (a + b + c) / 3.0;
     Radius = std::sqrt(std::max(
       { (a - Center).squaredNorm(), (b - Center).squaredNorm(), (c - Center).squaredNorm() }));
   }
+  double distance(const Vec3& x) const { return std::sqrt(T.closest(x)); }
 };
 
 struct Certificate
@@ -812,7 +815,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       ++IEntries;
       if (!(lb > limit))
         ++IExact;
-      Rows.push_back(lb > limit ? lb : distanceToTriangle(x, c.A, c.B, c.C));
+      Rows.push_back(lb > limit ? lb : c.distance(x));
     }
     return id;
   };
@@ -897,8 +900,8 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
           const double r1[3] = { r[0][i1], r[1][i1], r[2][i1] }, r2[3] = { r[0][i2], r[1][i2], r[2][i2] };
           const double bnd = cutBound(
             q, r1, r2, *v1[s1[0]], normal,
-            [&](const Vec3& x) { return distanceToTriangle(x, c1.A, c1.B, c1.C); },
-            [&](const Vec3& x) { return distanceToTriangle(x, c2.A, c2.B, c2.C); }, limit);
+            [&](const Vec3& x) { return c1.distance(x); },
+            [&](const Vec3& x) { return c2.distance(x); }, limit);
           if (bnd < pc.Upper)
           {
             pc.Upper = bnd;
@@ -1297,7 +1300,7 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
       quickRef = ref;
       return true;
     };
-    auto coversBase = [&](const Cand& b) { return covers(b.A, b.B, b.C, b.Ref); };
+    auto coversBase = [&](const Cand& b) { return covers(b.A, b.B, b.C, b.Ref); }; // (once per face: unprepared)
     bool found = false;
     for (int w : InWit[t])
     {
