@@ -1988,6 +1988,14 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
         res.message = "a triangle indexes a point that does not exist";
         return res;
       }
+  // Non-finite coordinates would poison every distance and the crossing grid's cell indices.
+  for (const auto& t : tris)
+    for (int v : t)
+      if (!points[v].allFinite())
+      {
+        res.message = "a triangle uses a point with a NaN or infinite coordinate";
+        return res;
+      }
   if (tris.empty())
   {
     res.ok = true;

@@ -147,7 +147,8 @@ struct Result
  * Remeshes the triangle surface (points, tris) under options; `query` answers closest points on exactly
  * that triangle list.
  * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
- * \return ok == false with a message for non-manifold input or invalid options; the input is untouched.
+ * \return ok == false with a message for non-manifold input, points of triangles with NaN or infinite
+ *         coordinates, or invalid options; the input is untouched.
  */
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
   const ClosestPointQuery& query, const Options& options);
