@@ -1508,6 +1508,9 @@ bool Remesher::splitLongestSide(int f, double alpha)
   const int a = M.from(h), b = M.to(h);
   const Vec3 mid = 0.5 * (M.position(a) + M.position(b));
   const int fh = M.face(2 * e), fo = M.face(2 * e + 1);
+  // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.
+  if (fh != Invalid && fo != Invalid && M.to(M.next(2 * e)) == M.to(M.next(2 * e + 1)))
+    return false;
   const VInfo vi = queryNear(mid, VI[a].F, VI[b].F);
   const int v = M.split(e, mid);
   VI.resize(M.vertexCapacity());
