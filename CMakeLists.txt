@@ -7,6 +7,11 @@ project(ErrorBoundedRemesh VERSION 0.1.0 LANGUAGES C CXX)
 # One configure cannot do both: VTK_DIR is one cache variable and the VTK:: targets would collide.
 option(BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (ParaView mode) instead of VTK mode" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+# Tools (docs/FUZZING.md):
+#  - EBR_SANITIZE: instrument everything this project compiles with AddressSanitizer (LeakSanitizer
+#    included) and UndefinedBehaviorSanitizer; VTK itself is not instrumented
+#    (scripts/run-sanitizers.sh).
+option(EBR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +29,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+if(EBR_SANITIZE)
+  # No recovery from undefined behaviour: a report fails the test instead of scrolling by.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(BUILD_PARAVIEW_PLUGIN)
   add_subdirectory(Plugin)
@@ -47,6 +59,12 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ErrorBoundedRemesh"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ErrorBoundedRemesh"
   TEST_DIRECTORY_NAME "NONE")
+
+if(EBR_SANITIZE)
+  # An instrumented shared library needs the sanitizer runtime loaded first, so every program that
+  # links it (also through the installed package, e.g. Examples/Cxx) must link the runtime too.
+  vtk_module_link_options(ErrorBoundedRemesh::Filters INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(Applications)
 

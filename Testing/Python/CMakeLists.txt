@@ -59,3 +59,18 @@ add_test(NAME ebr.packaging.example.remesh_report
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckPNG.cmake")
 set_tests_properties(ebr.packaging.example.remesh_report PROPERTIES
   ENVIRONMENT "PYTHONPATH=${ebr_build_site};MPLBACKEND=Agg" TIMEOUT 300)
+
+# Under EBR_SANITIZE (scripts/run-sanitizers.sh) the wrapped module is instrumented but
+# /usr/bin/python3 is not, so AddressSanitizer's runtime must be preloaded into the interpreter (it
+# has to come first; the C++ programs link it). LeakSanitizer is off in these processes only: every
+# allocation there has the interpreter on its stack, and the interpreter and VTK's Python modules keep
+# memory until exit by design, so no suppression could be narrower than "everything". Leaks of our
+# code are still checked: the C++ filter and CLI tests drive the same code with LeakSanitizer on.
+if(EBR_SANITIZE)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE ebr_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set_property(TEST ebr.packaging.python.build ebr.packaging.xml_matches_header
+    ebr.packaging.python.install ebr.packaging.example.remesh_report
+    APPEND PROPERTY ENVIRONMENT_MODIFICATION
+    "LD_PRELOAD=set:${ebr_asan_runtime}" "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
