@@ -10,8 +10,11 @@ option(BUILD_TESTING "Build the tests" ON)
 # Tools (docs/FUZZING.md):
 #  - EBR_SANITIZE: instrument everything this project compiles with AddressSanitizer (LeakSanitizer
 #    included) and UndefinedBehaviorSanitizer; VTK itself is not instrumented
-#    (scripts/run-sanitizers.sh).
+#    (scripts/run-sanitizers.sh);
+#  - EBR_BUILD_FUZZER: a third kind of build, only the libFuzzer target of the VTK-free core
+#    (needs clang; no VTK; scripts/run-fuzz.sh).
 option(EBR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(EBR_BUILD_FUZZER "Build only the libFuzzer target of the core (clang, no VTK)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +38,11 @@ if(EBR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(EBR_BUILD_FUZZER)
+  add_subdirectory(Testing/Fuzz)
+  return()
 endif()
 
 if(BUILD_PARAVIEW_PLUGIN)

@@ -1,5 +1,6 @@
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+add_subdirectory(Fuzz) # replays the fuzz corpus with the normal compiler (the fuzzer: EBR_BUILD_FUZZER)
 if(EBR_SANITIZE)
   add_subdirectory(Sanitizers) # planted bugs the sanitizers must report
 endif()
