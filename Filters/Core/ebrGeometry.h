@@ -118,11 +118,13 @@ inline double closestOnTriangle(
     out = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
     return (p - out).squaredNorm();
   }
-  // inside: distance to the plane
+  // inside: distance to the plane. dist * (dist / n2), not dist * dist / n2: dist grows like the cube
+  // of the size, so its square underflowed to 0 (a distance of 0 for points off the plane) for
+  // triangles smaller than about 1e-51.
   ft = Inside;
   const double dist = n.dot(ap);
   out = p - (dist / n2) * n;
-  return dist * dist / n2;
+  return dist * (dist / n2);
 }
 
 inline double distanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
