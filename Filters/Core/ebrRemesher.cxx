@@ -1999,6 +1999,29 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
         res.message = "a triangle uses a point with a NaN or infinite coordinate";
         return res;
       }
+  // Angles and distances multiply up to four lengths: outside this range of sizes they overflow or
+  // underflow in double precision and the reported angles and bounds would be wrong.
+  if (!tris.empty())
+  {
+    Vec3 lo = points[tris[0][0]], hi = lo;
+    for (const auto& t : tris)
+      for (int v : t)
+      {
+        lo = lo.cwiseMin(points[v]);
+        hi = hi.cwiseMax(points[v]);
+      }
+    const double diagonal = (hi - lo).norm();
+    if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) > MaxCoordinate ||
+      diagonal < MinDiagonal)
+    {
+      std::ostringstream m;
+      m << "the surface's size is out of range: coordinates must lie within +-" << MaxCoordinate
+        << " and the bounding-box diagonal (here " << diagonal << ") be at least " << MinDiagonal
+        << "; scale the input";
+      res.message = m.str();
+      return res;
+    }
+  }
   if (tris.empty())
   {
     res.ok = true;

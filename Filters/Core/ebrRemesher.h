@@ -143,12 +143,19 @@ struct Result
   Stats stats;
 };
 
+/// Sizes remesh() accepts: no coordinate beyond +-MaxCoordinate, a bounding-box diagonal of at least
+/// MinDiagonal (of the points the triangles use).
+constexpr double MaxCoordinate = 1e50;
+constexpr double MinDiagonal = 1e-50;
+
 /**
  * Remeshes the triangle surface (points, tris) under options; `query` answers closest points on exactly
  * that triangle list.
  * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
  * \return ok == false with a message for non-manifold input, points of triangles with NaN or infinite
- *         coordinates, or invalid options; the input is untouched.
+ *         coordinates, a surface whose size is out of range (a coordinate beyond +-MaxCoordinate, or
+ *         a bounding-box diagonal below MinDiagonal: double precision cannot hold the products of
+ *         lengths the certificates and angles need), or invalid options; the input is untouched.
  */
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
   const ClosestPointQuery& query, const Options& options);
