@@ -6,7 +6,9 @@
 //   byte 0   flags: 1 initialSimplification, 2 allowFlips, 4 finalRelocation, 8 absolute delta
 //            (else relative to the bounding-box diagonal, as the filter does), 16 drop faces that
 //            repeat a vertex first (as the filter does), 32 raw soup (else a shape plus mutations),
-//            64 run twice and compare (determinism), 128 abort through the progress callback
+//            64 run twice and compare (determinism; the second run on the input scaled by a power of
+//            two, which must give the first output scaled exactly), 128 abort through the progress
+//            callback
 //   byte 1   theta: 0..240 -> 60 * b / 240 degrees, 241..255 special values (60, NaN, < 0, ...)
 //   byte 2   delta: 0..239 -> 10^(-9 + 10 b / 239) (relative or absolute), 240..255 special values
 //   byte 3   simplificationAngleGuard = 60 * b / 255
@@ -15,13 +17,16 @@
 //            more than the input, runs that take seconds under the sanitizers, so they come one time
 //            in eight.
 //   byte 5   certifyDepth = b % 50 - 5 (the core clamps it to [0, 40])
-//   byte 6   progress calls before the callback asks to abort (with flag 128)
+//   byte 6   b % 32: progress calls before the callback asks to abort (with flag 128); b / 32 - 4: the
+//            power of two of the second run (with flag 64)
 //   raw:     byte n, n % 41 points of 3 bytes ((b - 128) / 8, a lattice: many exact coplanar and
 //            collinear configurations), byte m, m % 61 triangles of 3 index bytes (b < 250: b % n,
 //            else -1, n, n + 1, INT_MAX, INT_MIN, -7)
-//   shape:   byte shape, 2 parameter bytes, byte scale (a power of two: 0..223 -> 2^((b + 20) % 41 - 20),
-//            224..255 -> 2^(58 (b - 224) - 900)), byte offset (192..255: a translation by 2^(b - 192)
-//            times the size), then mutations (opcode byte + arguments) until the bytes end (at most 24)
+//   shape:   byte shape, 2 parameter bytes, byte scale (a power of two: 0..223 -> 2^((b + 20) % 41 - 20);
+//            224..237 -> 2^-180..2^-141 and 238..251 -> 2^140..2^179, around the limits of the sizes
+//            remesh() accepts (1e-50 and 1e50 are about 2^-166 and 2^166); 252..255 -> 2^+-600, 2^+-900),
+//            byte offset (192..255: a translation by 2^(b - 192) times the size), then mutations
+//            (opcode byte + arguments) until the bytes end (at most 24)
 #ifndef FuzzCase_h
 #define FuzzCase_h
 
@@ -70,6 +75,7 @@ struct Case
   bool Absolute = false;
   bool DropRepeated = false;
   bool Twice = false;
+  int TwiceShift = 0; // the second run remeshes the input scaled by 2^TwiceShift
   int AbortAfter = -1; // progress calls answered true before the first false; -1: no callback
   int Shape = -1;      // -1 raw
   int Mutations = 0;
@@ -550,7 +556,9 @@ inline void decodeShape(Case& c, Bytes& in)
   // size and position: a power of two (exact), moderate or extreme, and a translation; 0 bytes mean
   // neither. Applied after the mutations, which work at unit size.
   const int s = in.next(), o = in.next();
-  c.ScaleExponent = s < 224 ? ((s + 20) % 41) - 20 : (s - 224) * 58 - 900;
+  const int k = s - 224;
+  const int far[4] = { -900, -600, 600, 900 };
+  c.ScaleExponent = s < 224 ? ((s + 20) % 41) - 20 : k < 14 ? -180 + 3 * k : k < 28 ? 140 + 3 * (k - 14) : far[k - 28];
   c.OffsetExponent = o < 192 ? -1 : o - 192;
   while (c.Mutations < 24 && mutate(c, in))
     ++c.Mutations;
@@ -599,6 +607,7 @@ inline Case decode(const uint8_t* data, size_t size)
   c.Opt.certifyDepth = in.next() % 50 - 5;
   const int ab = in.next();
   c.AbortAfter = (flags & 128) ? ab % 32 : -1;
+  c.TwiceShift = ab / 32 - 4;
   if (flags & 32)
     decodeRaw(c, in);
   else
@@ -617,12 +626,12 @@ inline std::string describe(const Case& c)
   std::snprintf(buf, sizeof buf,
     "%s shape %d, %zu points, %zu triangles, %d mutations, scale 2^%d, offset 2^%d; theta %.17g, delta %.17g"
     " (%s), simplify %d, flips %d, final %d, guard %.6g, vertex-cap code %d, max ops %lld, depth %d,"
-    " drop-repeated %d, abort-after %d, twice %d",
+    " drop-repeated %d, abort-after %d, twice %d (scaled 2^%d)",
     c.Shape < 0 ? "raw" : "shape", c.Shape, c.P.size(), c.T.size(), c.Mutations, c.ScaleExponent,
     c.OffsetExponent, c.Opt.minAngle, c.DeltaValue, c.Absolute ? "absolute" : "relative",
     int(c.Opt.initialSimplification), int(c.Opt.allowFlips), int(c.Opt.finalRelocation),
     c.Opt.simplificationAngleGuard, c.VertexCapCode, c.Opt.maxOperations, c.Opt.certifyDepth,
-    int(c.DropRepeated), c.AbortAfter, int(c.Twice));
+    int(c.DropRepeated), c.AbortAfter, int(c.Twice), c.TwiceShift);
   return buf;
 }
 } // namespace fuzz

@@ -322,7 +322,126 @@ inline bool segmentCrosses(const Vec3& p, const Vec3& q, const Vec3& a, const Ve
   return s > m && s < 1 - m && u > m && v > m && u + v < 1 - m;
 }
 
-/// Pairs of faces that share no vertex index and cross properly (boxes swept along x first).
+/// Distance between segments [p, q] and [a, b] (clamped closest parameters, both ways).
+inline double segmentSegmentDistance(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b)
+{
+  const Vec3 d1 = q - p, d2 = b - a, r = p - a;
+  const double aa = d1.squaredNorm(), ee = d2.squaredNorm(), f = d2.dot(r);
+  if (!(aa > 0) || !(ee > 0))
+    return std::min({ segmentDistance(p, a, b), segmentDistance(q, a, b), segmentDistance(a, p, q),
+      segmentDistance(b, p, q) });
+  const double c = d1.dot(r), bb = d1.dot(d2), den = aa * ee - bb * bb;
+  double s = den > 1e-12 * aa * ee ? std::min(1.0, std::max(0.0, (bb * f - c * ee) / den)) : 0.0;
+  double t = (bb * s + f) / ee;
+  if (t < 0)
+  {
+    t = 0;
+    s = std::min(1.0, std::max(0.0, -c / aa));
+  }
+  else if (t > 1)
+  {
+    t = 1;
+    s = std::min(1.0, std::max(0.0, (bb - c) / aa));
+  }
+  const double direct = (p + s * d1 - (a + t * d2)).norm();
+  // the endpoint distances guard the (nearly) parallel case, where the parameters above are arbitrary
+  return std::min({ direct, segmentDistance(p, a, b), segmentDistance(q, a, b), segmentDistance(a, p, q),
+    segmentDistance(b, p, q) });
+}
+
+/// Does segment [p, q] meet triangle (a, b, c) or come within tol of it? A transversal segment meets
+/// it if its crossing point lies in the closed triangle (with a relative margin); otherwise the
+/// distance is that of the endpoints to the triangle or of the segment to the triangle's edges.
+inline bool segmentNearTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double tol)
+{
+  const Vec3 d = q - p, e1 = b - a, e2 = c - a;
+  const Vec3 n = e1.cross(e2);
+  const double denom = -d.dot(n);
+  if (std::abs(denom) > 1e-6 * d.norm() * n.norm())
+  {
+    const Vec3 w = p - a;
+    const double s = w.dot(n) / denom;
+    const double u = -d.dot(w.cross(e2)) / denom, v = -d.dot(e1.cross(w)) / denom;
+    const double m = 1e-6;
+    if (s >= -m && s <= 1 + m && u >= -m && v >= -m && u + v <= 1 + m)
+      return true;
+  }
+  return std::min({ triangleDistance(p, a, b, c), triangleDistance(q, a, b, c), segmentSegmentDistance(p, q, a, b),
+           segmentSegmentDistance(p, q, b, c), segmentSegmentDistance(p, q, c, a) }) <= tol;
+}
+
+/// True if two faces of the soup meet or come within tol anywhere but where they must (their shared
+/// vertex or edge): crossing, touching, folded flat onto each other. An input without such a pair is
+/// "clean"; only then does a crossing of the output prove that an operator made it, since midpoint
+/// splits can turn an input's touching pair into sub-faces that cross properly.
+inline bool touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol)
+{
+  for (size_t i = 0; i < T.size(); ++i)
+    for (size_t j = i + 1; j < T.size(); ++j)
+    {
+      const auto &A = T[i], &B = T[j];
+      int sa[3] = { -1, -1, -1 }; // for each corner of A, the corner of B with the same vertex
+      int shared = 0;
+      for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y)
+          if (A[x] == B[y])
+          {
+            sa[x] = y;
+            ++shared;
+          }
+      auto near = [&](const std::array<int, 3>& S, const std::array<int, 3>& U, int k, double from) {
+        // edge k of S (from its start at fraction `from`) against triangle U
+        const Vec3 p = P[S[k]] + from * (P[S[(k + 1) % 3]] - P[S[k]]);
+        return segmentNearTriangle(p, P[S[(k + 1) % 3]], P[U[0]], P[U[1]], P[U[2]], tol);
+      };
+      bool touch = false;
+      if (shared == 0)
+      {
+        for (int k = 0; k < 3 && !touch; ++k)
+          touch = near(A, B, k, 0) || near(B, A, k, 0);
+      }
+      else if (shared == 1)
+      {
+        int oa = 0;
+        while (sa[oa] < 0)
+          ++oa;
+        const int ob = sa[oa];
+        // opposite edges whole; incident edges from 0.1% away from the shared vertex, both directions
+        touch = near(A, B, (oa + 1) % 3, 0) || near(B, A, (ob + 1) % 3, 0);
+        for (int side = 0; side < 2 && !touch; ++side)
+        {
+          const auto &S = side ? B : A, &U = side ? A : B;
+          const int o = side ? ob : oa;
+          const Vec3 &O = P[S[o]], &e1 = P[S[(o + 1) % 3]], &e2 = P[S[(o + 2) % 3]];
+          touch = segmentNearTriangle(O + 1e-3 * (e1 - O), e1, P[U[0]], P[U[1]], P[U[2]], tol) ||
+            segmentNearTriangle(O + 1e-3 * (e2 - O), e2, P[U[0]], P[U[1]], P[U[2]], tol);
+        }
+      }
+      else if (shared == 2)
+      {
+        // folded flat: an apex on the other face
+        int ax = 0, by = 0;
+        while (sa[ax] >= 0)
+          ++ax;
+        bool used[3] = { false, false, false };
+        for (int x = 0; x < 3; ++x)
+          if (sa[x] >= 0)
+            used[sa[x]] = true;
+        while (used[by])
+          ++by;
+        touch = triangleDistance(P[A[ax]], P[B[0]], P[B[1]], P[B[2]]) <= tol ||
+          triangleDistance(P[B[by]], P[A[0]], P[A[1]], P[A[2]]) <= tol;
+      }
+      else
+        touch = true; // the same three vertices twice: two faces on top of each other
+      if (touch)
+        return true;
+    }
+  return false;
+}
+
+/// Pairs of faces that share at most one vertex index and cross properly (boxes swept along x first).
+/// An edge from the shared vertex starts at a corner of the other face, which is not a proper crossing.
 inline int crossingPairs(const std::vector<Vec3>& P, const Tris& T)
 {
   struct Box
@@ -352,12 +471,12 @@ inline int crossingPairs(const std::vector<Vec3>& P, const Tris& T)
       if (a.Lo[1] > b.Hi[1] || b.Lo[1] > a.Hi[1] || a.Lo[2] > b.Hi[2] || b.Lo[2] > a.Hi[2])
         continue;
       const auto &ti = T[a.F], &tj = T[b.F];
-      bool shared = false;
+      int shared = 0;
       for (int u : ti)
         for (int v : tj)
-          shared = shared || u == v;
-      if (shared)
-        continue;
+          shared += u == v;
+      if (shared >= 2)
+        continue; // faces of one edge: the core's fold-over test, not its crossing test, covers them
       bool hit = false;
       for (int k = 0; k < 3 && !hit; ++k)
         hit = segmentCrosses(P[ti[k]], P[ti[(k + 1) % 3]], P[tj[0]], P[tj[1]], P[tj[2]]) ||

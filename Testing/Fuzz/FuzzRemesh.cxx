@@ -10,7 +10,8 @@
 //    >= theta - 1e-9 when the target is reported reached, and facesBelowMinAngle counts them;
 //  - the reported error (overall and per face) is <= delta, and a sampled two-sided distance between
 //    input and output is <= delta (1 + 1e-6) and <= the reported bound, up to coordinate rounding;
-//  - no new crossing: a crossing-free input gives a crossing-free output;
+//  - no new crossing: an input without crossing or touching faces gives an output without crossing
+//    faces (faces sharing an edge are left out, as the core leaves them to its fold-over test);
 //  - aborting through the progress callback is reported, and a second run gives the same output.
 // A failed check prints the case and calls abort(), which libFuzzer records as a crash.
 // Environment: EBR_FUZZ_VERBOSE=1 prints each case and its outcome; EBR_FUZZ_DUMP=FILE.obj writes the
@@ -93,15 +94,19 @@ unsigned long long digest(const ebr::Result& r)
   return h;
 }
 
-bool sameOutput(const ebr::Result& a, const ebr::Result& b)
+// Is b the output a scaled by 2^shift, bit for bit? Scaling by a power of two is exact, and every
+// computation of the core is homogeneous in the coordinates, so a remesh of the scaled input must be
+// the scaled remesh (a difference reveals an absolute threshold somewhere); shift 0 is plain determinism.
+bool sameScaledOutput(const ebr::Result& a, const ebr::Result& b, int shift)
 {
   if (a.ok != b.ok || a.points.size() != b.points.size() || a.triangles != b.triangles)
     return false;
   for (size_t i = 0; i < a.points.size(); ++i)
-    if (!(a.points[i] == b.points[i]))
-      return false;
+    for (int k = 0; k < 3; ++k)
+      if (!(std::ldexp(a.points[i][k], shift) == b.points[i][k]))
+        return false;
   const auto &s = a.stats, &t = b.stats;
-  return s.outputMinAngle == t.outputMinAngle && s.maxError == t.maxError &&
+  return s.outputMinAngle == t.outputMinAngle && std::ldexp(s.maxError, shift) == t.maxError &&
     s.reachedMinAngle == t.reachedMinAngle && s.collapses == t.collapses && s.splits == t.splits &&
     s.flips == t.flips && s.relocations == t.relocations && s.iterations == t.iterations;
 }
@@ -207,11 +212,23 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
     "the certified bound %.17g is below a sampled distance %.17g (scaled by 2^%d)", boundS,
     std::max(d1, d2), -e);
 
-  // 5. no new crossings
-  if (crossingPairs(inS, inT) == 0)
+  // 5. no new crossings: a clean input (no two faces meet or come within 1e-6 of its size, but
+  //    where they share a vertex or an edge) must give an output without a proper crossing
+  double inDiag = 0;
+  {
+    Vec3 lo = inS[inT[0][0]], hi = lo;
+    for (const auto& t : inT)
+      for (int v : t)
+      {
+        lo = lo.cwiseMin(inS[v]);
+        hi = hi.cwiseMax(inS[v]);
+      }
+    inDiag = (hi - lo).norm();
+  }
+  if (!touchingPairs(inS, inT, 1e-6 * inDiag))
   {
     const int x = crossingPairs(outS, T);
-    FUZZ_CHECK(x == 0, "%d crossing face pairs in the output of a crossing-free input", x);
+    FUZZ_CHECK(x == 0, "%d crossing face pairs in the output of a clean input", x);
   }
 
   // 6. abort
@@ -255,6 +272,17 @@ void runCase(const Case& c)
         nonFinite = nonFinite || !std::isfinite(c.P[v][0]) || !std::isfinite(c.P[v][1]) || !std::isfinite(c.P[v][2]);
     }
 
+  // the documented range of sizes (ebrRemesher.h)
+  bool sizeOutOfRange = false;
+  if (!outOfRange && !nonFinite && !tris.empty())
+  {
+    double maxAbs = 0;
+    for (const auto& t : tris)
+      for (int v : t)
+        maxAbs = std::max(maxAbs, c.P[v].cwiseAbs().maxCoeff());
+    sizeOutOfRange = maxAbs > ebr::MaxCoordinate || diagonal(c) < ebr::MinDiagonal;
+  }
+
   ebr::Options opt = c.Opt;
   double delta = c.DeltaValue;
   if (!c.Absolute && !outOfRange && !tris.empty())
@@ -287,12 +315,14 @@ void runCase(const Case& c)
     expect = Refuse, reason = "an index out of range";
   else if (tris.empty())
     expect = Empty;
+  else if (nonFinite)
+    expect = Refuse, reason = "a non-finite coordinate";
+  else if (sizeOutOfRange)
+    expect = Refuse, reason = "a size out of range";
   else if (!validOptions)
     expect = Refuse, reason = "invalid options";
   else if (repeated)
     expect = Refuse, reason = "a face repeats a vertex";
-  else if (nonFinite)
-    expect = Refuse, reason = "a non-finite coordinate";
   else if (!topo.manifold)
     expect = Refuse, reason = "non-manifold input";
   else
@@ -326,10 +356,31 @@ void runCase(const Case& c)
   checkOutput(c, tris, topo, r, delta, abortRequested);
   if (c.Twice)
   {
-    calls = 0;
-    abortRequested = false;
-    const ebr::Result again = ebr::remesh(c.P, tris, query, opt);
-    FUZZ_CHECK(sameOutput(r, again), "a second run gave another output (determinism)");
+    std::vector<Vec3> P2;
+    bool inRange = true;
+    for (const auto& p : c.P)
+    {
+      P2.emplace_back(std::ldexp(p[0], c.TwiceShift), std::ldexp(p[1], c.TwiceShift), std::ldexp(p[2], c.TwiceShift));
+      for (int k = 0; k < 3; ++k)
+        inRange = inRange && std::ldexp(P2.back()[k], -c.TwiceShift) == p[k]; // no overflow, no subnormals
+    }
+    double maxAbs = 0;
+    for (const auto& t : tris)
+      for (int v : t)
+        maxAbs = std::max(maxAbs, P2[v].cwiseAbs().maxCoeff());
+    inRange = inRange && maxAbs <= ebr::MaxCoordinate && std::ldexp(diagonal(c), c.TwiceShift) >= ebr::MinDiagonal;
+    if (inRange)
+    {
+      calls = 0;
+      abortRequested = false;
+      ebr::Options opt2 = opt;
+      opt2.maxError = std::ldexp(opt.maxError, c.TwiceShift);
+      ebr::BruteForceQuery query2(P2, tris);
+      const ebr::Result again = ebr::remesh(P2, tris, query2, opt2);
+      FUZZ_CHECK(sameScaledOutput(r, again, c.TwiceShift),
+        "a second run on the input scaled by 2^%d gave another output (%zu vs %zu faces, angle %.17g vs %.17g)",
+        c.TwiceShift, r.triangles.size(), again.triangles.size(), r.stats.outputMinAngle, again.stats.outputMinAngle);
+    }
   }
 }
 } // namespace

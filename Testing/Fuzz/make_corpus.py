@@ -71,7 +71,10 @@ SEEDS = {
     "default_caps": header(caps=0) + shape(UVSPHERE, a=4, b=3),
     "depth_zero": header(depth=0) + shape(TORUS, a=1, b=1),
     "abort_early": header(flags=ALL | ABORT, abort_after=3) + shape(UVSPHERE, a=3, b=2),
-    "deterministic_twice": header(flags=ALL | TWICE) + shape(TORUS, a=2, b=1),
+    # byte 6 / 32 - 4 is the power of two of the second run
+    "deterministic_twice": header(flags=ALL | TWICE, abort_after=4 * 32) + shape(TORUS, a=2, b=1),
+    "scaled_twice_up": header(flags=ALL | TWICE, abort_after=7 * 32) + shape(UVSPHERE, a=4, b=3),
+    "scaled_twice_down": header(flags=ALL | TWICE, abort_after=0) + shape(CYLINDER, a=5, b=2 + 3 * 5),
     "theta_60_refused": header(th=Raw(241)) + shape(OCTA),
     "theta_nan_refused": header(th=Raw(248)) + shape(OCTA),
     "delta_zero_refused": header(de=Raw(240)) + shape(OCTA),
@@ -81,8 +84,11 @@ SEEDS = {
     "near_duplicates": header() + shape(ICOSA, mutations=[(3, 1, 2, 5, 130, 120, 140)]),
     "lattice_snapped": header() + shape(UVSPHERE, a=4, b=3, mutations=[(13, 2)]),
     "flattened_cube": header() + shape(CUBE, mutations=[(14, 2, 17)]),
-    "huge_coordinates": header() + shape(TORUS, a=1, b=1, scale=240),
-    "tiny_coordinates": header() + shape(ICOSA, scale=228),
+    "huge_coordinates": header() + shape(TORUS, a=1, b=1, scale=240),  # 2^146
+    "tiny_coordinates": header(th=35) + shape(ICOSA, scale=234, mutations=[(1, 1, 7)]),  # 2^-150
+    "too_large_refused": header() + shape(TORUS, a=1, b=1, scale=248),  # 2^170
+    "too_small_refused": header() + shape(ICOSA, scale=225),  # 2^-177
+    "far_too_small_refused": header() + shape(OCTA, scale=253),  # 2^-600: the diagonal underflows
     "far_from_origin": header() + shape(CYLINDER, a=2, b=1, offset=192 + 30),
     "nan_coordinate": header() + shape(OCTA, mutations=[(5, 2, 0, 0)]),
     "inf_coordinate": header() + shape(CUBE, mutations=[(5, 3, 1, 1)]),
