@@ -433,6 +433,7 @@ bool Remesher::setUp()
         lo = lo.cwiseMin(InP[v]);
         hi = hi.cwiseMax(InP[v]);
       }
+    // (the crossing grid's cell follows the remesh's mean edge length: gridRebuild())
     GridO = lo;
     GridExtent = (hi - lo).maxCoeff();
   }
@@ -1765,6 +1766,9 @@ bool Remesher::splitLongestSide(int f, double alpha)
   const int a = M.from(h), b = M.to(h);
   const Vec3 mid = 0.5 * (M.position(a) + M.position(b));
   const int fh = M.face(2 * e), fo = M.face(2 * e + 1);
+  // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.
+  if (fh != Invalid && fo != Invalid && M.to(M.next(2 * e)) == M.to(M.next(2 * e + 1)))
+    return false;
   const VInfo vi = queryNear(mid, VI[a].F, VI[b].F);
   const int v = M.split(e, mid);
   VI.resize(M.vertexCapacity());
@@ -2284,6 +2288,37 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
         res.message = "a triangle indexes a point that does not exist";
         return res;
       }
+  // Non-finite coordinates would poison every distance and the crossing grid's cell indices.
+  for (const auto& t : tris)
+    for (int v : t)
+      if (!points[v].allFinite())
+      {
+        res.message = "a triangle uses a point with a NaN or infinite coordinate";
+        return res;
+      }
+  // Angles and distances multiply up to four lengths: outside this range of sizes they overflow or
+  // underflow in double precision and the reported angles and bounds would be wrong.
+  if (!tris.empty())
+  {
+    Vec3 lo = points[tris[0][0]], hi = lo;
+    for (const auto& t : tris)
+      for (int v : t)
+      {
+        lo = lo.cwiseMin(points[v]);
+        hi = hi.cwiseMax(points[v]);
+      }
+    const double diagonal = (hi - lo).norm();
+    if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) > MaxCoordinate ||
+      diagonal < MinDiagonal)
+    {
+      std::ostringstream m;
+      m << "the surface's size is out of range: coordinates must lie within +-" << MaxCoordinate
+        << " and the bounding-box diagonal (here " << diagonal << ") be at least " << MinDiagonal
+        << "; scale the input";
+      res.message = m.str();
+      return res;
+    }
+  }
   if (tris.empty())
   {
     res.ok = true;
