@@ -209,7 +209,7 @@ struct PreparedTriangle
         const double dist = N.dot(ap);
         if (out)
           *out = p - (dist / N2) * N;
-        return dist * dist / N2;
+        return dist * (dist / N2); // (not dist * dist / N2: see closestOnTriangle)
       }
     }
     if (out)
