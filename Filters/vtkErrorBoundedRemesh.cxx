@@ -6,9 +6,10 @@
 //     check that the points they use are finite.
 //  2. Clean: weld points with identical coordinates, drop triangles that repeat a point or repeat
 //     another triangle, with warnings.
-//  3. Recentre on the surface's bounding box (the core then works in local coordinates, so a surface
-//     far from the origin keeps its precision) and build a vtkStaticCellLocator once on the
-//     triangles; it answers every closest-point query.
+//  3. Recentre on the surface's bounding box, on each axis where that is exact (the core then works in
+//     local coordinates, so a surface far from the origin keeps its precision, and points the core
+//     does not move come back bit for bit) and build a vtkStaticCellLocator once on the triangles;
+//     it answers every closest-point query.
 //  4. Run ebr::remesh() with the options mapped from the properties; progress and abort are forwarded.
 //  5. Write the remeshed triangles (centre added back), carry the input's arrays over (closest point
 //     on the input), write the MinimumAngle and ApproximationError cell arrays and the run summary.
@@ -544,11 +545,23 @@ int vtkErrorBoundedRemesh::RequestData(
     return 0;
   }
   this->AbsoluteErrorBound = delta;
-  // Local coordinates: p - centre is exact wherever p is within a factor two of the centre
-  // (Sterbenz), so a surface far from the origin loses nothing more; halves of the box's corners,
-  // the centre scales exactly with a power-of-two scaling of the input.
-  const ebr::Vec3 centre(
-    0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]);
+  // Local coordinates p - c, c added back on output. Each axis is shifted only where the surface's
+  // coordinates on it are within a factor two of each other (0 < lo and hi <= 2 lo, or the mirror
+  // for negative ones), by the centre c = lo/2 + hi/2 of the box: c lies in [lo, hi] (rounding is
+  // monotone), so c/2 <= p <= 2c for every p and p - c is exact (Sterbenz); then (p - c) + c is p
+  // again, and a point the core does not move comes back bit for bit. Elsewhere c = 0 (exact too):
+  // the axis spans 0, or hi > 2 lo, so every |p| is below twice the extent and a shift would not
+  // gain more than one bit. A surface far from the origin for its size is recentred. The test and
+  // the halving are exact under a power-of-two scaling of the input, so c scales with it.
+  ebr::Vec3 centre = ebr::Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    const bool positive = lo[k] > 0 && hi[k] <= 2 * lo[k];
+    const bool negative = hi[k] < 0 && lo[k] >= 2 * hi[k];
+    const double c = 0.5 * lo[k] + 0.5 * hi[k];
+    if ((positive || negative) && lo[k] <= c && c <= hi[k]) // (the halves could underflow)
+      centre[k] = c;
+  }
   for (vtkIdType i = 0; i < np; ++i)
     pts[i] = used[i] ? ebr::Vec3(pts[i] - centre) : ebr::Vec3::Zero();
   vtkNew<vtkPolyData> surface;

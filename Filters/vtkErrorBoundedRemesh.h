@@ -44,7 +44,10 @@
  *  - An empty input (or one without surface cells) gives an empty output without error; a surface
  *    whose points all coincide is an error (with welding on it is dropped as repeating a point).
  *  - Far-off or tiny surfaces: the core works in coordinates relative to the centre of the
- *    surface's bounding box (added back on output) and has no absolute tolerances, so a translated
+ *    surface's bounding box (added back on output), on each axis where the surface's coordinates
+ *    are within a factor two of each other (there the subtraction is exact, so points the core does
+ *    not move come back bit for bit; on the other axes no shift is needed), and has no absolute
+ *    tolerances, so a translated
  *    or uniformly scaled input gives the correspondingly transformed output: bit for bit when the
  *    scale is a power of two and the translation zero; otherwise the guarantees hold on the
  *    transformed run and its output is close to the transformed output (docs/ROBUSTNESS.md says

@@ -330,6 +330,32 @@ bool sameGeometry(vtkPolyData* a, vtkPolyData* b)
     sameCells(a->GetPolys(), b->GetPolys());
 }
 
+// The points of a and b are equal in value, id by id (whatever their precision); the first few that
+// differ are printed.
+bool samePoints(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    std::fprintf(stderr, "  %lld points for %lld\n", static_cast<long long>(a->GetNumberOfPoints()),
+      static_cast<long long>(b->GetNumberOfPoints()));
+    return false;
+  }
+  int differ = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+    {
+      if (differ++ < 3)
+        std::fprintf(stderr, "  point %lld: (%.17g, %.17g, %.17g) for (%.17g, %.17g, %.17g)\n",
+          static_cast<long long>(i), p[0], p[1], p[2], q[0], q[1], q[2]);
+    }
+  }
+  return differ == 0;
+}
+
 // Distance from x to cell c of pd (any cell type), by the cell's own EvaluatePosition.
 double distanceToCell(vtkPolyData* pd, vtkIdType c, const double x[3])
 {
@@ -711,6 +737,17 @@ TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
   for (vtkIdType i = 0; out && i < pd->GetNumberOfPoints(); ++i)
     worst = std::max(worst, std::abs(out->GetTuple1(i) - val->GetValue(i)));
   CHECK_MSG(worst < 1e-12, std::to_string(worst));
+  // the same icosahedron away from the origin, scaled: the adapter's recentring must give the
+  // points back bit for bit. x spans [-0.74, 1.48] (across 0) and z [-8.0, -5.8] (within a
+  // factor two); with the box centre subtracted and added back, 4 x coordinates came back changed.
+  const double shift[3] = { 0.37, 1.1, -6.9 };
+  auto moved = transformed(pd, 1.3, shift);
+  Log logMoved;
+  auto m = run(moved, logMoved);
+  CHECK_MSG(logMoved.Errors.empty() && logMoved.Warnings.empty(),
+    all(logMoved.Errors) + all(logMoved.Warnings));
+  CHECK_MSG(samePoints(m->GetOutput(), moved), "the translated icosahedron changed");
+  CHECK_MSG(sameGeometry(m->GetOutput(), moved), "the translated icosahedron changed");
   // an open patch of equilateral triangles
   std::vector<std::array<double, 3>> p;
   std::vector<std::vector<vtkIdType>> t;
@@ -730,6 +767,15 @@ TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
   auto g = run(patch, log2, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(59); });
   CHECK(log2.Errors.empty() && log2.Warnings.empty());
   CHECK_MSG(sameGeometry(g->GetOutput(), patch), "the equilateral patch changed");
+  // the patch with x on [0.1, 1.0] (the box centre 0.55 did not give 0.1 back), y on [1.1, 1.62],
+  // z = -2.9 for every point
+  const double away[3] = { 0.1, 1.1, -2.9 };
+  auto far = transformed(patch, 0.1, away);
+  Log logFar;
+  auto gf = run(far, logFar, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(59); });
+  CHECK(logFar.Errors.empty() && logFar.Warnings.empty());
+  CHECK_MSG(samePoints(gf->GetOutput(), far), "the translated patch changed");
+  CHECK_MSG(sameGeometry(gf->GetOutput(), far), "the translated patch changed");
   // theta = 0: every mesh is perfect, also one with needles
   auto uv = bareMesh("sphere_uv.vtp");
   Log log3;
