@@ -392,7 +392,16 @@ int vtkErrorBoundedRemesh::RequestData(
         continue;
       }
       ++polygons;
-      polygon->Initialize(static_cast<int>(n), ids, input->GetPoints());
+      // The polygon's points come from the checked copy, not from input->GetPoints():
+      // vtkCell::Initialize reads them with vtkPoints::GetPoint(id), which writes into the
+      // array's one scratch tuple, a data race when two filters read one input in two threads.
+      polygon->PointIds->SetNumberOfIds(n);
+      polygon->Points->SetNumberOfPoints(n);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        polygon->PointIds->SetId(k, ids[k]);
+        polygon->Points->SetPoint(k, pts[ids[k]].data());
+      }
       local->Reset();
       if (!polygon->Triangulate(local) || local->GetNumberOfIds() < 3)
       {

@@ -121,6 +121,40 @@ vtkSmartPointer<vtkPolyData> soupOf(vtkPolyData* pd)
   return makePolyData(q, c);
 }
 
+// A torus of n x m quads (n a multiple of 8, m even), where in every eighth ring two neighbouring
+// quads are one hexagon; a cell array InputCell holds each cell's id.
+vtkSmartPointer<vtkPolyData> quadTorus(int n, int m)
+{
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::vector<vtkIdType>> c;
+  const double R = 1.0, r = 0.4, pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      p.push_back({ (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+        r * std::sin(v) });
+    }
+  auto id = [n, m](int i, int j) { return static_cast<vtkIdType>((i % n) * m + (j % m)); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+      if (i % 8 == 0 && j % 2 == 0)
+      {
+        // two quads side by side as one hexagon (i, j) .. (i + 1, j + 2)
+        c.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i + 1, j + 2), id(i, j + 2),
+          id(i, j + 1) });
+      }
+      else if (i % 8 != 0)
+        c.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+  auto pd = makePolyData(p, c);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType k = 0; k < pd->GetNumberOfCells(); ++k)
+    ids->InsertNextValue(k);
+  pd->GetCellData()->AddArray(ids);
+  return pd;
+}
+
 vtkSmartPointer<vtkPolyData> transformed(vtkPolyData* pd, double scale, const double shift[3])
 {
   auto p = pointsOf(pd);
@@ -1109,6 +1143,14 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
     f->SetInputData(inputs[i]);
     return f;
   };
+  std::vector<vtkSmartPointer<vtkPolyData>> before;
+  std::vector<vtkMTimeType> mtimes;
+  for (const auto& pd : inputs)
+  {
+    before.push_back(vtkSmartPointer<vtkPolyData>::New());
+    before.back()->DeepCopy(pd);
+    mtimes.push_back(pd->GetMTime());
+  }
   Log seqLog[N], parLog[N];
   std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> seq, par;
   auto t0 = Clock::now();
@@ -1138,6 +1180,11 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
     CHECK_MSG(sameArray(a->GetPointData()->GetArray("Linear"), b->GetPointData()->GetArray("Linear")), names[i]);
     CHECK_MSG(seqLog[i].Warnings.size() == parLog[i].Warnings.size(), names[i]);
   }
+  for (int i = 0; i < N; ++i)
+  {
+    CHECK_MSG(sameContent(inputs[i], before[i]), std::string(names[i]) + ": the input was modified");
+    CHECK_MSG(inputs[i]->GetMTime() == mtimes[i], names[i]);
+  }
   // two instances on one shared input object
   Log l1, l2;
   auto s1 = make(0, l1), s2 = make(0, l2);
@@ -1146,6 +1193,51 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   b.join();
   CHECK(sameGeometry(s1->GetOutput(), seq[0]->GetOutput()));
   CHECK(sameGeometry(s2->GetOutput(), seq[0]->GetOutput()));
+  CHECK_MSG(sameContent(inputs[0], before[0]), "the shared input was modified");
+  // one shared input made of quads and pentagons: each run triangulates its polygons (which once
+  // read the input's points through vtkPoints' scratch tuple, shared by the threads)
+  auto quads = quadTorus(32, 12);
+  vtkNew<vtkPolyData> quadsBefore;
+  quadsBefore->DeepCopy(quads);
+  const vtkMTimeType quadsTime = quads->GetMTime();
+  Log lq;
+  auto ref = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+  lq.watch(ref);
+  ref->SetInputData(quads);
+  ref->Update();
+  CHECK_MSG(lq.Errors.empty(), all(lq.Errors));
+  checkValid(ref, surfaceOf(quads), "quad torus");
+  constexpr int Q = 4;
+  Log lqs[Q];
+  std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> shared;
+  for (int i = 0; i < Q; ++i)
+  {
+    shared.push_back(vtkSmartPointer<vtkErrorBoundedRemesh>::New());
+    lqs[i].watch(shared.back());
+    shared.back()->SetInputData(quads);
+  }
+  std::atomic<int> ready{ 0 };
+  std::vector<std::thread> qt;
+  for (int i = 0; i < Q; ++i)
+    qt.emplace_back([&, i]() {
+      ++ready;
+      while (ready.load() < Q)
+        std::this_thread::yield(); // start together
+      shared[i]->Update();
+    });
+  for (auto& t : qt)
+    t.join();
+  for (int i = 0; i < Q; ++i)
+  {
+    const std::string what = "quad torus, shared, thread " + std::to_string(i);
+    CHECK_MSG(sameGeometry(shared[i]->GetOutput(), ref->GetOutput()), what + ": differs");
+    CHECK_MSG(sameArray(shared[i]->GetOutput()->GetCellData()->GetArray("InputCell"),
+                ref->GetOutput()->GetCellData()->GetArray("InputCell")),
+      what);
+    CHECK_MSG(lqs[i].Warnings.size() == lq.Warnings.size(), what);
+  }
+  CHECK_MSG(sameContent(quads, quadsBefore), "the shared quad input was modified");
+  CHECK(quads->GetMTime() == quadsTime);
 }
 
 TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
