@@ -80,9 +80,41 @@ inline vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
   return pd;
 }
 
+// Bounding-box diagonal of the points the surface uses (those of polygons and strips with at least
+// three points; isolated points and vertex or line cells left out), computed here: the filter's
+// relative bound is a fraction of it.
 inline double diagonalOf(vtkPolyData* pd)
 {
-  return pd->GetLength();
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool any = false;
+  vtkNew<vtkIdList> ids;
+  for (vtkCellArray* cells : { pd->GetPolys(), pd->GetStrips() })
+    for (cells->InitTraversal(); cells->GetNextCell(ids);)
+      for (vtkIdType k = 0; ids->GetNumberOfIds() >= 3 && k < ids->GetNumberOfIds(); ++k)
+      {
+        double x[3];
+        pd->GetPoint(ids->GetId(k), x);
+        any = true;
+        for (int j = 0; j < 3; ++j)
+        {
+          lo[j] = std::min(lo[j], x[j]);
+          hi[j] = std::max(hi[j], x[j]);
+        }
+      }
+  if (!any)
+    return 0;
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+// The bound delta a run of f on `surface` must keep, from f's settings (not from its results):
+// MaximumHausdorffDistance itself, or that fraction of the surface's diagonal (diagonalOf).
+inline double boundOf(vtkErrorBoundedRemesh* f, vtkPolyData* surface)
+{
+  return f->GetHausdorffDistanceMode() == vtkErrorBoundedRemesh::ABSOLUTE_DISTANCE
+    ? f->GetMaximumHausdorffDistance()
+    : f->GetMaximumHausdorffDistance() * diagonalOf(surface);
 }
 
 // max over dense barycentric samples of A's triangles of the distance to B (own locator on B)

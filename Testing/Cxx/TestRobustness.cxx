@@ -321,13 +321,18 @@ double minimumAngleOf(vtkPolyData* pd)
   return m;
 }
 
-// A valid remesh of `reference` (a triangle surface) within delta: all triangles, finite points,
-// 2-manifold, two-sided sampled distance within the bound, the MinimumAngle array honest and the
-// target reached where the filter says so. Returns the topology for further checks.
-Topology checkValid(vtkErrorBoundedRemesh* f, vtkPolyData* reference, const std::string& what)
+// A valid remesh of `reference` (a triangle surface) within delta (computed by the caller, e.g. by
+// boundOf, not taken from the filter): all triangles, finite points, 2-manifold, two-sided sampled
+// distance within the bound, the filter's bound and achieved error consistent with it, the
+// MinimumAngle array honest and the target reached where the filter says so. Returns the topology
+// for further checks.
+Topology checkValid(
+  vtkErrorBoundedRemesh* f, vtkPolyData* reference, const std::string& what, double delta)
 {
   vtkPolyData* out = f->GetOutput();
-  const double delta = f->GetAbsoluteErrorBound();
+  CHECK_MSG(delta > 0 && std::abs(f->GetAbsoluteErrorBound() - delta) <= 1e-12 * delta,
+    what + ": the filter's bound " + std::to_string(f->GetAbsoluteErrorBound()) + " for " +
+      std::to_string(delta));
   CHECK_MSG(out->GetNumberOfPolys() > 0, what);
   CHECK_MSG(out->GetPolys()->IsHomogeneous() == 3, what);
   CHECK_MSG(out->GetNumberOfVerts() + out->GetNumberOfLines() + out->GetNumberOfStrips() == 0, what);
@@ -411,7 +416,7 @@ void checkCellIds(vtkPolyData* input, vtkPolyData* out, const char* name, const 
   if (!ids)
     return;
   const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  const double tol = 1e-9 * input->GetLength();
+  const double tol = 1e-9 * diagonalOf(input);
   int wrong = 0;
   auto tris = polysOf(out);
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
@@ -447,7 +452,7 @@ TEST_CASE(BadInputTriangleSoupIsWelded)
   Log log;
   auto f = run(soup, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
-  const Topology t = checkValid(f, ref, "welded soup");
+  const Topology t = checkValid(f, ref, "welded soup", boundOf(f, ref));
   CHECK(t.Components == 1 && t.BoundaryLoops == 0 && t.Euler == 2);
   CHECK(field(f->GetOutput(), "WeldedPoints") == soup->GetNumberOfPoints() - ref->GetNumberOfPoints());
   CHECK(f->GetReachedMinimumAngle());
@@ -471,7 +476,7 @@ TEST_CASE(BadInputDuplicateTrianglesAreDropped)
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "Dropped 3 duplicate triangle"));
-  const Topology t = checkValid(f, ref, "duplicates");
+  const Topology t = checkValid(f, ref, "duplicates", boundOf(f, ref));
   CHECK(t.Euler == 2 && t.BoundaryLoops == 0);
   // two copies of one triangle (a closed "pillow" without volume) are one triangle
   Log log2;
@@ -527,7 +532,7 @@ TEST_CASE(BadInputDegenerateTriangles)
     Log log;
     auto f = run(makePolyData(q, t), log);
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology tp = checkValid(f, ref, "collinear sliver");
+    const Topology tp = checkValid(f, ref, "collinear sliver", boundOf(f, ref));
     CHECK(tp.Euler == 2 && tp.BoundaryLoops == 0);
     CHECK(f->GetReachedMinimumAngle());
   }
@@ -545,14 +550,14 @@ TEST_CASE(BadInputDegenerateTriangles)
     Log log;
     auto f = run(pd, log, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology tp = checkValid(f, ref, "coincident points");
+    const Topology tp = checkValid(f, ref, "coincident points", boundOf(f, ref));
     CHECK(tp.Euler == 2);
     // with welding, the two extra triangles repeat a point and are dropped: the sphere is left
     Log log2;
     auto g = run(pd, log2);
     CHECK(log2.Errors.empty());
     CHECK(log2.mentions(log2.Warnings, "Dropped 2 triangle(s) that repeat a point"));
-    checkValid(g, ref, "coincident points, welded");
+    checkValid(g, ref, "coincident points, welded", boundOf(g, ref));
   }
   // (c) a triangle whose three points coincide: dropped when welded (empty output), an error if not
   {
@@ -579,7 +584,7 @@ TEST_CASE(BadInputInconsistentOrientation)
   auto f = run(makePolyData(pointsOf(ref), t), log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "re-oriented"));
-  checkValid(f, ref, "inconsistent orientation");
+  checkValid(f, ref, "inconsistent orientation", boundOf(f, ref));
   CHECK_MSG(foldedFaces(f->GetOutput(), ref) == 0, "output faces point inwards");
 }
 
@@ -599,6 +604,7 @@ TEST_CASE(BadInputIsolatedVerticesAreIgnored)
   auto g = run(ref, logRef);
   CHECK_MSG(log.Errors.empty() && log.Warnings.empty(), all(log.Errors) + all(log.Warnings));
   CHECK(f->GetAbsoluteErrorBound() == g->GetAbsoluteErrorBound());
+  CHECK(std::abs(f->GetAbsoluteErrorBound() - boundOf(f, ref)) <= 1e-12 * boundOf(f, ref));
   CHECK_MSG(sameGeometry(f->GetOutput(), g->GetOutput()), "isolated points changed the result");
 }
 
@@ -627,7 +633,8 @@ TEST_CASE(BadInputMixedCells)
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "1 vertex cell(s) and 1 line cell(s)"));
-  const Topology t = checkValid(f, surfaceOf(pd), "mixed cells");
+  auto surface = surfaceOf(pd);
+  const Topology t = checkValid(f, surface, "mixed cells", boundOf(f, surface));
   CHECK(t.Euler == 2 && t.BoundaryLoops == 0 && t.Components == 1);
   checkCellIds(pd, f->GetOutput(), "InputCell", "mixed cells");
 }
@@ -684,16 +691,17 @@ TEST_CASE(BadInputParametersOutOfRange)
     Log log;
     auto f = run(pd, log, [d](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(d); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology t = checkValid(f, pd, "huge bound");
+    const Topology t = checkValid(f, pd, "huge bound", boundOf(f, pd));
     CHECK(t.Euler == 2 && t.Components == 1);
   }
   // a tiny bound: the caps end the run, which stays valid
   {
+    auto small = bareSphere(6);
     Log log;
-    auto f = run(bareSphere(6), log,
+    auto f = run(small, log,
       [](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(1e-9); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    checkValid(f, bareSphere(6), "tiny bound");
+    checkValid(f, small, "tiny bound", boundOf(f, small));
   }
 }
 
@@ -715,7 +723,7 @@ TEST_CASE(BadInputSingleTriangle)
     CHECK(log.Errors.empty());
     CHECK(!f->GetReachedMinimumAngle());
     CHECK(log.mentions(log.Warnings, "keep an angle below"));
-    const Topology t = checkValid(f, pd, "needle");
+    const Topology t = checkValid(f, pd, "needle", boundOf(f, pd));
     CHECK(t.Euler == 1 && t.BoundaryLoops == 1);
   }
 }
@@ -826,7 +834,7 @@ TEST_CASE(EquivarianceUnderTranslationAndScaling)
   Log log;
   auto f0 = run(base, log);
   vtkPolyData* out0 = f0->GetOutput();
-  const double delta0 = f0->GetAbsoluteErrorBound();
+  const double delta0 = boundOf(f0, base);
   struct Case
   {
     double Scale;
@@ -861,7 +869,7 @@ TEST_CASE(EquivarianceUnderTranslationAndScaling)
     }
     // the guarantees on the transformed run, a similar vertex count, and the back-transformed output
     // within twice the bound of the original output (both are within the bound of the input)
-    checkValid(f, moved, what);
+    checkValid(f, moved, what, boundOf(f, moved));
     CHECK_MSG(f->GetReachedMinimumAngle() == f0->GetReachedMinimumAngle(), what);
     const double n0 = static_cast<double>(out0->GetNumberOfPoints());
     CHECK_MSG(std::abs(out->GetNumberOfPoints() - n0) <= 0.05 * n0,
@@ -915,7 +923,8 @@ TEST_CASE(ArraysPointDataInterpolated)
     auto f = run(pd, log);
     CHECK(log.Errors.empty() && log.Warnings.empty());
     vtkPolyData* out = f->GetOutput();
-    const double delta = f->GetAbsoluteErrorBound();
+    const double delta = boundOf(f, pd);
+    CHECK(std::abs(f->GetAbsoluteErrorBound() - delta) <= 1e-12 * delta);
     auto ol = out->GetPointData()->GetArray("Linear");
     auto ov = out->GetPointData()->GetVectors();
     auto oi = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("Integer"));
@@ -1102,7 +1111,7 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     CHECK_MSG(after <= 0.1 * fullTime, what + ": " + std::to_string(after) + " s after the request");
     CHECK(l.Errors.empty());
     CHECK(l.mentions(l.Warnings, "aborted"));
-    const Topology t = checkValid(f, input, what);
+    const Topology t = checkValid(f, input, what, boundOf(f, input));
     const Topology ti = topologyOf(input);
     CHECK(t.Euler == ti.Euler && t.Components == ti.Components && t.BoundaryLoops == ti.BoundaryLoops);
     // the flag is the caller's (VTK 9.2 of ParaView 5.11 and later leave it set): cleared, the next
@@ -1200,13 +1209,14 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   vtkNew<vtkPolyData> quadsBefore;
   quadsBefore->DeepCopy(quads);
   const vtkMTimeType quadsTime = quads->GetMTime();
+  auto quadSurface = surfaceOf(quads);
   Log lq;
   auto ref = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
   lq.watch(ref);
   ref->SetInputData(quads);
   ref->Update();
   CHECK_MSG(lq.Errors.empty(), all(lq.Errors));
-  checkValid(ref, surfaceOf(quads), "quad torus");
+  checkValid(ref, quadSurface, "quad torus", boundOf(ref, quadSurface));
   constexpr int Q = 4;
   Log lqs[Q];
   std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> shared;
@@ -1252,7 +1262,7 @@ TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
     });
     CHECK(log.Errors.empty());
     CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfIterations"), all(log.Warnings));
-    const Topology t = checkValid(f, input, "iteration cap");
+    const Topology t = checkValid(f, input, "iteration cap", boundOf(f, input));
     CHECK(t.Euler == 2 && t.Components == 1);
     CHECK(!f->GetReachedMinimumAngle());
   }
@@ -1266,7 +1276,7 @@ TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
     CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfVertices"), all(log.Warnings));
     CHECK(f->GetOutput()->GetNumberOfPoints() <= cap);
     CHECK(!f->GetReachedMinimumAngle());
-    const Topology t = checkValid(f, cad, "vertex cap");
+    const Topology t = checkValid(f, cad, "vertex cap", boundOf(f, cad));
     CHECK(t.Euler == 2 && t.Components == 1);
   }
 }
