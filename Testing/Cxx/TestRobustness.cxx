@@ -894,8 +894,8 @@ double linear(const double x[3])
 TEST_CASE(ArraysPointDataInterpolated)
 {
   // a linear function is reproduced at every output vertex within |gradient| x delta: the value at
-  // the closest input point is exact, and the vertex is within delta of it. The soup case checks
-  // that values are read through the input's own point ids, not the welded ones.
+  // the closest input point is exact, and the vertex is within delta of it. (Welded copies of a
+  // point carry the same linear value, so the soup's ids are checked by the next case.)
   auto base = bareMesh("sphere_uv.vtp");
   for (bool soup : { false, true })
   {
@@ -948,6 +948,59 @@ TEST_CASE(ArraysPointDataInterpolated)
     CHECK_MSG(worstVec <= std::sqrt(2.0) * delta * (1 + 1e-6) + 1e-6, std::to_string(worstVec / delta));
     CHECK_MSG(worstInt <= 1000 * delta + 1.0, std::to_string(worstInt)); // rounded twice
   }
+}
+
+TEST_CASE(ArraysPointDataOfASoupComeFromTheFaceFound)
+{
+  // A soup whose three copies of each corner carry the id of their own face: interpolated through
+  // the input's own point ids, every output vertex gets exactly the id of one input triangle, and
+  // that triangle is among the nearest to the vertex (by a locator built here). Read through the
+  // welded ids, a vertex would get a blend of the ids of the faces that first used each corner.
+  auto base = bareMesh("sphere_uv.vtp");
+  auto pd = soupOf(base);
+  const vtkIdType nt = pd->GetNumberOfPolys();
+  vtkNew<vtkDoubleArray> face;
+  face->SetName("Face");
+  face->SetNumberOfTuples(pd->GetNumberOfPoints());
+  const auto tris = polysOf(pd);
+  for (vtkIdType t = 0; t < nt; ++t)
+    for (vtkIdType v : tris[t])
+      face->SetValue(v, static_cast<double>(t));
+  pd->GetPointData()->AddArray(face);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty() && log.Warnings.empty(), all(log.Errors) + all(log.Warnings));
+  vtkPolyData* out = f->GetOutput();
+  CHECK(field(out, "WeldedPoints") > 0);
+  auto of = out->GetPointData()->GetArray("Face");
+  CHECK(of && of->GetNumberOfTuples() == out->GetNumberOfPoints());
+  if (!of)
+    return;
+  vtkNew<vtkStaticCellLocator> loc;
+  loc->SetDataSet(pd);
+  loc->BuildLocator();
+  vtkNew<vtkGenericCell> cell;
+  const double tol = 1e-9 * diagonalOf(pd);
+  int notAnId = 0, notNearest = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3], cp[3], d2;
+    out->GetPoint(i, x);
+    const double v = of->GetTuple1(i);
+    const double t = std::round(v);
+    if (!(std::abs(v - t) <= 1e-9 * std::max(1.0, t)) || t < 0 || t >= nt)
+    {
+      ++notAnId;
+      continue;
+    }
+    vtkIdType cid;
+    int sub;
+    loc->FindClosestPoint(x, cp, cell, cid, sub, d2);
+    notNearest += distanceToCell(pd, static_cast<vtkIdType>(t), x) <= std::sqrt(d2) + tol ? 0 : 1;
+  }
+  CHECK_MSG(notAnId == 0, std::to_string(notAnId) + " of " +
+      std::to_string(out->GetNumberOfPoints()) + " vertices got a value that is no face id");
+  CHECK_MSG(notNearest == 0, std::to_string(notNearest) + " vertices got the id of a face not nearest");
 }
 
 TEST_CASE(ArraysCellDataFromClosestCell)
