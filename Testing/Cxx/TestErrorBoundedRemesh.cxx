@@ -33,6 +33,7 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStripper.h"
 #include "vtkTriangle.h"
+#include "vtkVersionMacros.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <cmath>
@@ -268,9 +269,13 @@ int badinput(const std::string&)
     f->AddObserver(vtkCommand::ProgressEvent, cb);
     f->Update();
     vtkPolyData* out = f->GetOutput();
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    CHECK(out->GetNumberOfCells() == 0); // VTK's executive empties an aborted filter's output
+#else
     CHECK(topologyOf(out).NonManifoldEdges == 0);
     if (out->GetNumberOfPolys() > 0)
       CHECK(topologyOf(out).Euler == 2);
+#endif
   }
   return 0;
 }

@@ -25,6 +25,7 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
+#include "vtkVersionMacros.h"
 
 #include <atomic>
 #include <chrono>
@@ -1164,12 +1165,18 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     CHECK_MSG(after <= 0.1 * fullTime, what + ": " + std::to_string(after) + " s after the request");
     CHECK(l.Errors.empty());
     CHECK(l.mentions(l.Warnings, "aborted"));
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    // the filter asks CheckAbort(), and VTK's executive replaces an aborted filter's output by an
+    // empty one
+    CHECK_MSG(f->GetOutput()->GetNumberOfCells() == 0, what + ": VTK >= 9.3 empties it");
+#else
     const Topology t = checkValid(f, input, what, boundOf(f, input));
     const Topology ti = topologyOf(input);
     CHECK(t.Euler == ti.Euler && t.Components == ti.Components && t.BoundaryLoops == ti.BoundaryLoops);
-    // the flag is the caller's (VTK 9.2 of ParaView 5.11 and later leave it set): cleared, the next
-    // run gives the full result
+    // the flag is the caller's (VTK 9.2 of ParaView 5.11 leaves it set)
     CHECK(f->GetAbortExecute());
+#endif
+    // cleared, the next run gives the full result
     if (at != 0.5)
       continue;
     f->SetAbortExecute(0);
