@@ -87,13 +87,21 @@ public:
     triangle = static_cast<int>(cell);
     return true;
   }
-  /// Closest point cp on the surface to x, and the triangle it lies on.
-  vtkIdType nearest(const double x[3], double cp[3]) const
+  /// Closest point cp on the surface to x, and the triangle it lies on. Used for the output's
+  /// vertices and centroids, which are within the bound of the input: the radius search (4 x the
+  /// bound) finds them; the global search is the fallback.
+  vtkIdType nearest(const double p[3], double cp[3]) const
   {
+    double x[3] = { p[0], p[1], p[2] }; // (the radius search takes a non-const point)
     vtkIdType cell = -1;
     int sub;
     double dist2;
-    this->Locator->FindClosestPoint(x, cp, this->Cell, cell, sub, dist2);
+    if (this->Locator->FindClosestPointWithinRadius(
+          x, this->Radius, cp, this->Cell, cell, sub, dist2) == 0 ||
+      cell < 0)
+    {
+      this->Locator->FindClosestPoint(x, cp, this->Cell, cell, sub, dist2);
+    }
     return cell;
   }
 
@@ -604,9 +612,11 @@ int vtkErrorBoundedRemesh::RequestData(
   opt.maxVertices = this->MaximumNumberOfVertices;
   opt.maxOperations = static_cast<long long>(this->MaximumNumberOfIterations);
   opt.certifyDepth = this->CertificationDepth;
-  opt.progress = [this](double f) {
+  bool aborted = false; // the core stops exactly when this callback says so
+  opt.progress = [this, &aborted](double f) {
     this->UpdateProgress(f);
-    return !abortRequested(this);
+    aborted = aborted || abortRequested(this);
+    return !aborted;
   };
   ebr::Result res = ebr::remesh(pts, surf.Tris, query, opt);
   if (!res.ok)
@@ -679,12 +689,22 @@ int vtkErrorBoundedRemesh::RequestData(
     "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
     "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
     "Flips", "FacesBelowMinimumAngle", "ElapsedSeconds" };
+  // After an abort, point and cell data are not carried: that is a closest-point query per output
+  // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
+  // to stop. Field data is copied (no work).
+  const bool carryAttributes = !aborted;
+  if (this->PassInputArrays && aborted &&
+    (input->GetPointData()->GetNumberOfArrays() > 0 || input->GetCellData()->GetNumberOfArrays() > 0))
+  {
+    vtkWarningMacro(<< "Aborted: the input's point and cell arrays are not carried to the output.");
+  }
   if (this->PassInputArrays)
   {
     std::vector<std::string> skipped, replaced;
     // point data: interpolated at the closest point on the input triangle, in its input point ids
     vtkNew<vtkPointData> fromPD;
-    selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
+    if (carryAttributes)
+      selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
     if (fromPD->GetNumberOfArrays() > 0)
     {
       vtkPointData* outPD = output->GetPointData();
@@ -705,8 +725,9 @@ int vtkErrorBoundedRemesh::RequestData(
     }
     // cell data: copied from the input cell whose triangle is closest to the centroid
     vtkNew<vtkCellData> fromCD;
-    selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
-      { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
+    if (carryAttributes)
+      selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
+        { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
     if (fromCD->GetNumberOfArrays() > 0)
     {
       vtkCellData* outCD = output->GetCellData();

@@ -80,8 +80,10 @@
  * Aborting (SetAbortExecute from a progress observer, or ParaView's abort button) stops the run at
  * the next check (milliseconds), and the output is the valid mesh reached so far: every operator
  * applied so far was certified, so it is 2-manifold, of the input's topology and within the bound;
- * its ApproximationError values are the certificates as they stood (not refined), the arrays are
- * written, and a warning says it was aborted. The flag is not cleared by the filter (nor, from
+ * its ApproximationError values are the certificates as they stood (not refined), the filter's
+ * own arrays and summary are written and the input's field data copied, but the input's point and
+ * cell data are not carried (that is a closest-point query per output point and cell), and
+ * warnings say so. The flag is not cleared by the filter (nor, from
  * ParaView 5.11's VTK on, by the pipeline): clear it before the next run. With VTK 9.3 or later
  * the filter asks CheckAbort(), and VTK's executive then replaces the output of an aborted filter
  * by an empty one flagged ABORTED. A run that

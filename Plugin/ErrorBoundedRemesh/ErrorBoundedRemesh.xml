@@ -27,7 +27,8 @@
         ApproximationError (certified upper bound of the distance from the cell to the input, world
         units), and field data summarising the run. Input point data is interpolated at the closest
         point on the input, cell data copied from the closest input cell, field data copied (Pass
-        Input Arrays). Aborting leaves the valid mesh reached so far.
+        Input Arrays). Aborting leaves the valid mesh reached so far (without the input's point and
+        cell arrays).
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">

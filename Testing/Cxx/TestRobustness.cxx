@@ -1122,7 +1122,23 @@ TEST_CASE(ArraysSwitchedOff)
 // Faults
 TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
 {
+  // with a point and a cell array, which an aborted run does not carry (that took 20 to 40 ms
+  // after the request here, against 1 ms without them)
   auto input = bareMesh("genus2.vtp");
+  vtkNew<vtkDoubleArray> lin;
+  lin->SetName("Linear");
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    lin->InsertNextValue(linear(x));
+  }
+  input->GetPointData()->AddArray(lin);
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("InputCell");
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    cellIds->InsertNextValue(c);
+  input->GetCellData()->AddArray(cellIds);
   Log log;
   auto t0 = Clock::now();
   auto full = run(input, log);
@@ -1173,6 +1189,11 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     const Topology t = checkValid(f, input, what, boundOf(f, input));
     const Topology ti = topologyOf(input);
     CHECK(t.Euler == ti.Euler && t.Components == ti.Components && t.BoundaryLoops == ti.BoundaryLoops);
+    vtkPolyData* out = f->GetOutput();
+    CHECK_MSG(!out->GetPointData()->GetArray("Linear") && !out->GetCellData()->GetArray("InputCell"),
+      what + ": input arrays carried after an abort");
+    CHECK(out->GetCellData()->GetArray("MinimumAngle") && out->GetCellData()->GetArray("ApproximationError"));
+    CHECK(l.mentions(l.Warnings, "point and cell arrays are not carried"));
     // the flag is the caller's (VTK 9.2 of ParaView 5.11 leaves it set)
     CHECK(f->GetAbortExecute());
 #endif
@@ -1184,6 +1205,8 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     f->Modified();
     f->Update();
     CHECK_MSG(sameGeometry(f->GetOutput(), full->GetOutput()), what + ": the rerun differs");
+    CHECK(f->GetOutput()->GetPointData()->GetArray("Linear") &&
+      f->GetOutput()->GetCellData()->GetArray("InputCell"));
   }
 }
 
