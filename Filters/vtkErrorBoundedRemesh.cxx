@@ -323,7 +323,8 @@ int vtkErrorBoundedRemesh::RequestData(
                     << " line cell(s): only surfaces are remeshed.");
   }
   // Every point a polygon or strip names must exist and, being surface, be finite: checked before
-  // any triangulation sees the coordinates.
+  // any triangulation sees the coordinates. Polygons and strips with fewer than three points are
+  // dropped like vertex and line cells, so their ids are not read.
   std::vector<char> used(static_cast<size_t>(np), 0);
   {
     vtkIdType badIds = 0, badIdExample = -1;
@@ -335,13 +336,13 @@ int vtkErrorBoundedRemesh::RequestData(
         vtkIdType n;
         const vtkIdType* ids;
         it->GetCurrentCell(n, ids);
-        for (vtkIdType k = 0; k < n; ++k)
+        for (vtkIdType k = 0; n >= 3 && k < n; ++k)
           if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
           {
             if (badIds++ == 0)
               badIdExample = ids[k];
           }
-          else if (n >= 3)
+          else
             used[ids[k]] = 1;
       }
     }
@@ -377,7 +378,7 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   Surface surf;
   surf.Tris.reserve(static_cast<size_t>(nPolys));
-  vtkIdType polygons = 0, shortPolys = 0;
+  vtkIdType polygons = 0, shortPolys = 0, shortStrips = 0;
   {
     // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
     vtkNew<vtkIdList> local;
@@ -428,6 +429,11 @@ int vtkErrorBoundedRemesh::RequestData(
       vtkIdType n;
       const vtkIdType* ids;
       st->GetCurrentCell(n, ids);
+      if (n < 3)
+      {
+        ++shortStrips;
+        continue;
+      }
       // every other triangle of a strip turns the other way round
       for (vtkIdType k = 0; k + 2 < n; ++k)
         if (k % 2 == 0)
@@ -436,9 +442,10 @@ int vtkErrorBoundedRemesh::RequestData(
           surf.add(cell, ids[k + 1], ids[k], ids[k + 2]);
     }
   }
-  if (shortPolys > 0)
+  if (shortPolys > 0 || shortStrips > 0)
   {
-    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) with fewer than three points.");
+    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) and " << shortStrips
+                    << " triangle strip cell(s) with fewer than three points.");
   }
   if (polygons > 0 || nStrips > 0)
   {

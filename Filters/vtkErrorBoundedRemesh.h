@@ -21,8 +21,9 @@
  * Input: vtkPolyData, whatever a scanner, a CAD exporter or a simulation produced. What happens to
  * each kind of bad input (docs/ROBUSTNESS.md lists the test of each):
  *  - Triangles are used as they are; quads, polygons and triangle strips are triangulated; vertex
- *    and line cells are dropped with a warning (they are not surface), and so are polygon cells with
- *    fewer than three points.
+ *    and line cells are dropped with a warning (they are not surface), and so are polygon and strip
+ *    cells with fewer than three points; the point ids of dropped cells are not read (a bad id
+ *    there is no error).
  *  - Points with identical coordinates are welded into one (WeldDuplicatePoints, on by default), so
  *    a triangle soup (an STL read without merging, every triangle with its own points) is remeshed
  *    as the surface it describes. Only exact duplicates are merged; the count is the field value

@@ -640,6 +640,51 @@ TEST_CASE(BadInputMixedCells)
   checkCellIds(pd, f->GetOutput(), "InputCell", "mixed cells");
 }
 
+TEST_CASE(BadInputShortCellsAreDropped)
+{
+  // polygons and strips with fewer than three points are dropped with one warning, like vertex and
+  // line cells: their ids are not read, so a bad id there is no error
+  auto ref = bareSphere(12);
+  const vtkIdType nt = ref->GetNumberOfPolys(), bad = 10 * ref->GetNumberOfPoints();
+  auto polys = polysOf(ref);
+  polys.insert(polys.begin(), { 0, bad }); // cell 0: two points, one of them not there
+  polys.push_back({});                      // an empty polygon, cell nt + 1
+  auto pd = makePolyData(pointsOf(ref), polys);
+  vtkNew<vtkCellArray> strips;
+  const vtkIdType s[2] = { 1, bad };
+  strips->InsertNextCell(2, s); // cell nt + 2
+  pd->SetStrips(strips);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    ids->InsertNextValue(c);
+  pd->GetCellData()->AddArray(ids);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK_MSG(log.mentions(log.Warnings,
+              "Dropped 2 polygon cell(s) and 1 triangle strip cell(s) with fewer than three points"),
+    all(log.Warnings));
+  const Topology t = checkValid(f, ref, "short cells", boundOf(f, ref));
+  CHECK(t.Euler == 2 && t.Components == 1);
+  // the sphere's triangles are cells 1 .. nt: the dropped cells keep their ids
+  auto oc = f->GetOutput()->GetCellData()->GetArray("InputCell");
+  CHECK(oc != nullptr);
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (vtkIdType c = 0; oc && c < oc->GetNumberOfTuples(); ++c)
+  {
+    lo = std::min(lo, oc->GetTuple1(c));
+    hi = std::max(hi, oc->GetTuple1(c));
+  }
+  CHECK_MSG(lo >= 1 && hi <= nt, std::to_string(lo) + " .. " + std::to_string(hi));
+  // a bad id in a cell that is kept is still an error
+  polys.front() = { 0, 1, bad };
+  Log log2;
+  auto g = run(makePolyData(pointsOf(ref), polys), log2);
+  CHECK(log2.mentions(log2.Errors, ("do not exist, e.g. point " + std::to_string(bad)).c_str()));
+  CHECK(g->GetOutput()->GetNumberOfCells() == 0);
+}
+
 TEST_CASE(BadInputNonFiniteCoordinates)
 {
   // a NaN point of the surface is tested by TestErrorBoundedRemesh; here infinity, and a NaN point
