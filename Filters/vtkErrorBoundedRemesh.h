@@ -56,9 +56,12 @@
  *  - A MinimumAngle or MaximumHausdorffDistance that is NaN, or an error bound that is not a
  *    positive finite distance (0, or relative and overflowing), is an error; the setters clamp to
  *    the documented ranges. A bound larger than the surface is accepted.
- *  - A mesh whose every angle is already at least MinimumAngle is returned as it is (same points,
- *    same triangles; no simplification, no relocation), since nothing needs to change. With
- *    MinimumAngle 0 that holds for every input.
+ *  - With MinimumAngle > 0, a mesh whose every angle is already at least MinimumAngle is returned
+ *    as it is, since nothing needs to change: no simplification, no relocation; the points' coordinates
+ *    bit for bit and the same triangles, as the cleaning above leaves them (exact duplicates welded,
+ *    triangles repeating a point or another triangle dropped, faces re-oriented, points no triangle
+ *    uses left out, so point ids may be renumbered). MinimumAngle 0, which every mesh meets, is no
+ *    such shortcut: the simplification and the final relocation run as set.
  * The input data object is never modified.
  *
  * Output: the remeshed triangles (double precision points) with two cell arrays,

@@ -2290,8 +2290,9 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
   // An input whose every angle is already at least theta needs no change: the angle pass finds no
   // work, and the simplification and final relocation, which would change the whole surface, are
   // skipped, so the output is the input (validated, consistently oriented, unused points left out).
+  // Not for theta = 0, which every mesh meets: there the phases run as the options ask.
   Options opt = options;
-  bool perfect = true;
+  bool perfect = opt.minAngle > 0;
   for (size_t i = 0; perfect && i < tris.size(); ++i)
     perfect = minAngle(points[tris[i][0]], points[tris[i][1]], points[tris[i][2]]) >= opt.minAngle;
   if (perfect)

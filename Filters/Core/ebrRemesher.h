@@ -148,8 +148,9 @@ struct Result
  * that triangle list.
  * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
  * \return ok == false with a message for non-manifold input or invalid options; the input is untouched.
- * When every input angle is already at least options.minAngle, the output is the input: phases 2 and
- * 4 are skipped and phase 3 finds nothing to do.
+ * When options.minAngle > 0 and every input angle is already at least options.minAngle, the output
+ * is the input: phases 2 and 4 are skipped and phase 3 finds nothing to do. With minAngle 0 the
+ * phases run as the options ask.
  */
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
   const ClosestPointQuery& query, const Options& options);

@@ -22,7 +22,8 @@
         triangulated, vertices and lines are dropped, points with identical coordinates are welded
         (a triangle soup works), triangles that repeat a point or another triangle are dropped, and
         points no cell uses are ignored; non-manifold input and NaN coordinates are errors that name
-        an example. A mesh whose every angle is already at least Minimum Angle is returned as it is.
+        an example. With Minimum Angle above 0, a mesh whose every angle is already at least Minimum
+        Angle is returned as the cleaning above leaves it (no simplification, no relocation).
         The output has two cell arrays, MinimumAngle (degrees, smallest angle of the cell) and
         ApproximationError (certified upper bound of the distance from the cell to the input, world
         units), and field data summarising the run. Input point data is interpolated at the closest

@@ -222,12 +222,18 @@ TEST_CASE(PerfectMeshIsLeftAloneWhateverThePhases)
   CHECK(r.points == s.P);
   CHECK(r.triangles == s.T);
   CHECK(r.stats.simplifyCollapses + r.stats.finalRelocations == 0);
-  // theta = 0: every mesh is perfect, also one with needles
+  // theta = 0, which every mesh meets, is no reason to skip the phases: they run as asked (the
+  // simplification removes vertices); with both off, nothing changes
   Soup u = uvSphere(12, 8);
   ebr::BruteForceQuery qu(u.P, u.T);
   opt.minAngle = 0;
   opt.maxError = 0.01 * diagonal(u.P);
   r = ebr::remesh(u.P, u.T, qu, opt);
+  CHECK(r.ok && r.stats.simplifyCollapses > 0);
+  ebr::Options off = opt;
+  off.initialSimplification = false;
+  off.finalRelocation = false;
+  r = ebr::remesh(u.P, u.T, qu, off);
   CHECK(r.ok);
   CHECK(r.points == u.P);
   CHECK(r.triangles == u.T);

@@ -864,12 +864,23 @@ TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
   CHECK(logFar.Errors.empty() && logFar.Warnings.empty());
   CHECK_MSG(samePoints(gf->GetOutput(), far), "the translated patch changed");
   CHECK_MSG(sameGeometry(gf->GetOutput(), far), "the translated patch changed");
-  // theta = 0: every mesh is perfect, also one with needles
+  // theta = 0, which every mesh meets (sphere_uv has needles at its poles), does not switch the
+  // simplification off: it runs as asked; with it and the final relocation off, nothing changes
   auto uv = bareMesh("sphere_uv.vtp");
   Log log3;
   auto h = run(uv, log3, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(0); });
   CHECK(log3.Errors.empty());
-  CHECK_MSG(sameGeometry(h->GetOutput(), uv), "theta = 0 changed the mesh");
+  CHECK(field(h->GetOutput(), "SimplificationCollapses") > 0);
+  CHECK(h->GetOutput()->GetNumberOfPoints() < uv->GetNumberOfPoints());
+  checkValid(h, uv, "theta = 0", boundOf(h, uv));
+  Log log4;
+  auto h2 = run(uv, log4, [](vtkErrorBoundedRemesh* r) {
+    r->SetMinimumAngle(0);
+    r->InitialSimplificationOff();
+    r->FinalRelocationOff();
+  });
+  CHECK(log4.Errors.empty() && log4.Warnings.empty());
+  CHECK_MSG(sameGeometry(h2->GetOutput(), uv), "theta = 0 without the phases changed the mesh");
 }
 
 // ================================================================================================
