@@ -120,7 +120,7 @@ public:
   /// How MaximumHausdorffDistance is read.
   enum HausdorffDistanceModes
   {
-    RELATIVE_TO_DIAGONAL = 0, ///< a fraction of the input's bounding-box diagonal (default)
+    RELATIVE_TO_DIAGONAL = 0, ///< a fraction of the bounding-box diagonal of the surface's points (default)
     ABSOLUTE_DISTANCE = 1     ///< a distance in world units
   };
 
@@ -136,8 +136,9 @@ public:
   ///@{
   /**
    * Error bound delta on the two-sided Hausdorff distance between output and input, read according to
-   * HausdorffDistanceMode: by default a fraction of the input's bounding-box diagonal (default 0.002,
-   * i.e. 0.2%), else an absolute distance. Must be > 0; range [0, VTK_DOUBLE_MAX].
+   * HausdorffDistanceMode: by default a fraction of the bounding-box diagonal of the surface's points
+   * (those the triangles kept after cleaning use; isolated points ignored) (default 0.002, i.e.
+   * 0.2%), else an absolute distance. Must be > 0; range [0, VTK_DOUBLE_MAX].
    */
   vtkSetClampMacro(MaximumHausdorffDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumHausdorffDistance, double);

@@ -1,7 +1,7 @@
 <!--
   Server-manager XML of vtkErrorBoundedRemesh (Filters/vtkErrorBoundedRemesh.h).
   Every default and every range below mirrors the C++ header exactly (default values and
-  vtkSetClampMacro ranges); Plugin/Testing/TestPluginXMLMatchesHeader.py checks that.
+  vtkSetClampMacro ranges); Plugin/Testing/TestPropertiesMatchHeader.py checks that.
   Ranges whose upper end is VTK_DOUBLE_MAX / VTK_INT_MAX / VTK_ID_MAX are given with a min only:
   an open upper end is what those clamps mean, and a max of 1e308 would make the GUI show a useless slider.
 -->
@@ -66,8 +66,9 @@
         <DoubleRangeDomain name="range" min="0.0"/>
         <Documentation>
           Error bound delta on the two-sided Hausdorff distance between output and input, read
-          according to Hausdorff Distance Mode: by default a fraction of the input's bounding-box
-          diagonal (default 0.002, i.e. 0.2%), else an absolute distance in world units.
+          according to Hausdorff Distance Mode: by default a fraction of the bounding-box diagonal
+          of the surface's points (isolated points ignored) (default 0.002, i.e. 0.2%), else an
+          absolute distance in world units.
           Must be greater than 0; range [0, VTK_DOUBLE_MAX].
         </Documentation>
       </DoubleVectorProperty>
@@ -82,8 +83,9 @@
           <Entry value="1" text="Absolute distance"/>
         </EnumerationDomain>
         <Documentation>
-          How Maximum Hausdorff Distance is read: relative to the input's bounding-box diagonal
-          (0, default) or as an absolute distance in world units (1).
+          How Maximum Hausdorff Distance is read: relative to the bounding-box diagonal of the
+          surface's points, isolated points ignored (0, default), or as an absolute distance in
+          world units (1).
         </Documentation>
       </IntVectorProperty>
 
@@ -219,7 +221,8 @@
                             information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>
-          Result: the largest certified distance bound of an output cell to the input, world units.
+          Result: the certified two-sided Hausdorff bound of the output, world units: the larger of
+          the certified bounds from the output to the input and from the input to the output.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AbsoluteErrorBound"
@@ -228,7 +231,7 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>
           Result: the error bound of the last run in world units (Maximum Hausdorff Distance, scaled
-          by the bounding-box diagonal in relative mode).
+          by the bounding-box diagonal of the surface's points in relative mode).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ReachedMinimumAngle"
