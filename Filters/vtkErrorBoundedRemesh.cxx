@@ -6,9 +6,10 @@
 //     check that the points they use are finite.
 //  2. Clean: weld points with identical coordinates, drop triangles that repeat a point or repeat
 //     another triangle, with warnings.
-//  3. Recentre on the surface's bounding box (the core then works in local coordinates, so a surface
-//     far from the origin keeps its precision) and build a vtkStaticCellLocator once on the
-//     triangles; it answers every closest-point query.
+//  3. Recentre on the surface's bounding box, on each axis where that is exact (the core then works in
+//     local coordinates, so a surface far from the origin keeps its precision, and points the core
+//     does not move come back bit for bit) and build a vtkStaticCellLocator once on the triangles;
+//     it answers every closest-point query.
 //  4. Run ebr::remesh() with the options mapped from the properties; progress and abort are forwarded.
 //  5. Write the remeshed triangles (centre added back), carry the input's arrays over (closest point
 //     on the input), write the MinimumAngle and ApproximationError cell arrays and the run summary.
@@ -86,13 +87,21 @@ public:
     triangle = static_cast<int>(cell);
     return true;
   }
-  /// Closest point cp on the surface to x, and the triangle it lies on.
-  vtkIdType nearest(const double x[3], double cp[3]) const
+  /// Closest point cp on the surface to x, and the triangle it lies on. Used for the output's
+  /// vertices and centroids, which are within the bound of the input: the radius search (4 x the
+  /// bound) finds them; the global search is the fallback.
+  vtkIdType nearest(const double p[3], double cp[3]) const
   {
+    double x[3] = { p[0], p[1], p[2] }; // (the radius search takes a non-const point)
     vtkIdType cell = -1;
     int sub;
     double dist2;
-    this->Locator->FindClosestPoint(x, cp, this->Cell, cell, sub, dist2);
+    if (this->Locator->FindClosestPointWithinRadius(
+          x, this->Radius, cp, this->Cell, cell, sub, dist2) == 0 ||
+      cell < 0)
+    {
+      this->Locator->FindClosestPoint(x, cp, this->Cell, cell, sub, dist2);
+    }
     return cell;
   }
 
@@ -314,7 +323,8 @@ int vtkErrorBoundedRemesh::RequestData(
                     << " line cell(s): only surfaces are remeshed.");
   }
   // Every point a polygon or strip names must exist and, being surface, be finite: checked before
-  // any triangulation sees the coordinates.
+  // any triangulation sees the coordinates. Polygons and strips with fewer than three points are
+  // dropped like vertex and line cells, so their ids are not read.
   std::vector<char> used(static_cast<size_t>(np), 0);
   {
     vtkIdType badIds = 0, badIdExample = -1;
@@ -326,13 +336,13 @@ int vtkErrorBoundedRemesh::RequestData(
         vtkIdType n;
         const vtkIdType* ids;
         it->GetCurrentCell(n, ids);
-        for (vtkIdType k = 0; k < n; ++k)
+        for (vtkIdType k = 0; n >= 3 && k < n; ++k)
           if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
           {
             if (badIds++ == 0)
               badIdExample = ids[k];
           }
-          else if (n >= 3)
+          else
             used[ids[k]] = 1;
       }
     }
@@ -368,7 +378,7 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   Surface surf;
   surf.Tris.reserve(static_cast<size_t>(nPolys));
-  vtkIdType polygons = 0, shortPolys = 0;
+  vtkIdType polygons = 0, shortPolys = 0, shortStrips = 0;
   {
     // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
     vtkNew<vtkIdList> local;
@@ -391,7 +401,16 @@ int vtkErrorBoundedRemesh::RequestData(
         continue;
       }
       ++polygons;
-      polygon->Initialize(static_cast<int>(n), ids, input->GetPoints());
+      // The polygon's points come from the checked copy, not from input->GetPoints():
+      // vtkCell::Initialize reads them with vtkPoints::GetPoint(id), which writes into the
+      // array's one scratch tuple, a data race when two filters read one input in two threads.
+      polygon->PointIds->SetNumberOfIds(n);
+      polygon->Points->SetNumberOfPoints(n);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        polygon->PointIds->SetId(k, ids[k]);
+        polygon->Points->SetPoint(k, pts[ids[k]].data());
+      }
       local->Reset();
       if (!polygon->Triangulate(local) || local->GetNumberOfIds() < 3)
       {
@@ -410,6 +429,11 @@ int vtkErrorBoundedRemesh::RequestData(
       vtkIdType n;
       const vtkIdType* ids;
       st->GetCurrentCell(n, ids);
+      if (n < 3)
+      {
+        ++shortStrips;
+        continue;
+      }
       // every other triangle of a strip turns the other way round
       for (vtkIdType k = 0; k + 2 < n; ++k)
         if (k % 2 == 0)
@@ -418,9 +442,10 @@ int vtkErrorBoundedRemesh::RequestData(
           surf.add(cell, ids[k + 1], ids[k], ids[k + 2]);
     }
   }
-  if (shortPolys > 0)
+  if (shortPolys > 0 || shortStrips > 0)
   {
-    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) with fewer than three points.");
+    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) and " << shortStrips
+                    << " triangle strip cell(s) with fewer than three points.");
   }
   if (polygons > 0 || nStrips > 0)
   {
@@ -544,11 +569,23 @@ int vtkErrorBoundedRemesh::RequestData(
     return 0;
   }
   this->AbsoluteErrorBound = delta;
-  // Local coordinates: p - centre is exact wherever p is within a factor two of the centre
-  // (Sterbenz), so a surface far from the origin loses nothing more; halves of the box's corners,
-  // the centre scales exactly with a power-of-two scaling of the input.
-  const ebr::Vec3 centre(
-    0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]);
+  // Local coordinates p - c, c added back on output. Each axis is shifted only where the surface's
+  // coordinates on it are within a factor two of each other (0 < lo and hi <= 2 lo, or the mirror
+  // for negative ones), by the centre c = lo/2 + hi/2 of the box: c lies in [lo, hi] (rounding is
+  // monotone), so c/2 <= p <= 2c for every p and p - c is exact (Sterbenz); then (p - c) + c is p
+  // again, and a point the core does not move comes back bit for bit. Elsewhere c = 0 (exact too):
+  // the axis spans 0, or hi > 2 lo, so every |p| is below twice the extent and a shift would not
+  // gain more than one bit. A surface far from the origin for its size is recentred. The test and
+  // the halving are exact under a power-of-two scaling of the input, so c scales with it.
+  ebr::Vec3 centre = ebr::Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    const bool positive = lo[k] > 0 && hi[k] <= 2 * lo[k];
+    const bool negative = hi[k] < 0 && lo[k] >= 2 * hi[k];
+    const double c = 0.5 * lo[k] + 0.5 * hi[k];
+    if ((positive || negative) && lo[k] <= c && c <= hi[k]) // (the halves could underflow)
+      centre[k] = c;
+  }
   for (vtkIdType i = 0; i < np; ++i)
     pts[i] = used[i] ? ebr::Vec3(pts[i] - centre) : ebr::Vec3::Zero();
   vtkNew<vtkPolyData> surface;
@@ -582,9 +619,11 @@ int vtkErrorBoundedRemesh::RequestData(
   opt.maxVertices = this->MaximumNumberOfVertices;
   opt.maxOperations = static_cast<long long>(this->MaximumNumberOfIterations);
   opt.certifyDepth = this->CertificationDepth;
-  opt.progress = [this](double f) {
+  bool aborted = false; // the core stops exactly when this callback says so
+  opt.progress = [this, &aborted](double f) {
     this->UpdateProgress(f);
-    return !abortRequested(this);
+    aborted = aborted || abortRequested(this);
+    return !aborted;
   };
   ebr::Result res = ebr::remesh(pts, surf.Tris, query, opt);
   if (!res.ok)
@@ -657,12 +696,22 @@ int vtkErrorBoundedRemesh::RequestData(
     "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
     "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
     "Flips", "FacesBelowMinimumAngle", "ElapsedSeconds" };
+  // After an abort, point and cell data are not carried: that is a closest-point query per output
+  // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
+  // to stop. Field data is copied (no work).
+  const bool carryAttributes = !aborted;
+  if (this->PassInputArrays && aborted &&
+    (input->GetPointData()->GetNumberOfArrays() > 0 || input->GetCellData()->GetNumberOfArrays() > 0))
+  {
+    vtkWarningMacro(<< "Aborted: the input's point and cell arrays are not carried to the output.");
+  }
   if (this->PassInputArrays)
   {
     std::vector<std::string> skipped, replaced;
     // point data: interpolated at the closest point on the input triangle, in its input point ids
     vtkNew<vtkPointData> fromPD;
-    selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
+    if (carryAttributes)
+      selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
     if (fromPD->GetNumberOfArrays() > 0)
     {
       vtkPointData* outPD = output->GetPointData();
@@ -683,8 +732,9 @@ int vtkErrorBoundedRemesh::RequestData(
     }
     // cell data: copied from the input cell whose triangle is closest to the centroid
     vtkNew<vtkCellData> fromCD;
-    selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
-      { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
+    if (carryAttributes)
+      selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
+        { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
     if (fromCD->GetNumberOfArrays() > 0)
     {
       vtkCellData* outCD = output->GetCellData();

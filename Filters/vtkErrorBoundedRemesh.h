@@ -21,8 +21,9 @@
  * Input: vtkPolyData, whatever a scanner, a CAD exporter or a simulation produced. What happens to
  * each kind of bad input (docs/ROBUSTNESS.md lists the test of each):
  *  - Triangles are used as they are; quads, polygons and triangle strips are triangulated; vertex
- *    and line cells are dropped with a warning (they are not surface), and so are polygon cells with
- *    fewer than three points.
+ *    and line cells are dropped with a warning (they are not surface), and so are polygon and strip
+ *    cells with fewer than three points; the point ids of dropped cells are not read (a bad id
+ *    there is no error).
  *  - Points with identical coordinates are welded into one (WeldDuplicatePoints, on by default), so
  *    a triangle soup (an STL read without merging, every triangle with its own points) is remeshed
  *    as the surface it describes. Only exact duplicates are merged; the count is the field value
@@ -44,7 +45,10 @@
  *  - An empty input (or one without surface cells) gives an empty output without error; a surface
  *    whose points all coincide is an error (with welding on it is dropped as repeating a point).
  *  - Far-off or tiny surfaces: the core works in coordinates relative to the centre of the
- *    surface's bounding box (added back on output) and has no absolute tolerances, so a translated
+ *    surface's bounding box (added back on output), on each axis where the surface's coordinates
+ *    are within a factor two of each other (there the subtraction is exact, so points the core does
+ *    not move come back bit for bit; on the other axes no shift is needed), and has no absolute
+ *    tolerances, so a translated
  *    or uniformly scaled input gives the correspondingly transformed output: bit for bit when the
  *    scale is a power of two and the translation zero; otherwise the guarantees hold on the
  *    transformed run and its output is close to the transformed output (docs/ROBUSTNESS.md says
@@ -52,9 +56,12 @@
  *  - A MinimumAngle or MaximumHausdorffDistance that is NaN, or an error bound that is not a
  *    positive finite distance (0, or relative and overflowing), is an error; the setters clamp to
  *    the documented ranges. A bound larger than the surface is accepted.
- *  - A mesh whose every angle is already at least MinimumAngle is returned as it is (same points,
- *    same triangles; no simplification, no relocation), since nothing needs to change. With
- *    MinimumAngle 0 that holds for every input.
+ *  - With MinimumAngle > 0, a mesh whose every angle is already at least MinimumAngle is returned
+ *    as it is, since nothing needs to change: no simplification, no relocation; the points' coordinates
+ *    bit for bit and the same triangles, as the cleaning above leaves them (exact duplicates welded,
+ *    triangles repeating a point or another triangle dropped, faces re-oriented, points no triangle
+ *    uses left out, so point ids may be renumbered). MinimumAngle 0, which every mesh meets, is no
+ *    such shortcut: the simplification and the final relocation run as set.
  * The input data object is never modified.
  *
  * Output: the remeshed triangles (double precision points) with two cell arrays,
@@ -77,8 +84,10 @@
  * Aborting (SetAbortExecute from a progress observer, or ParaView's abort button) stops the run at
  * the next check (milliseconds), and the output is the valid mesh reached so far: every operator
  * applied so far was certified, so it is 2-manifold, of the input's topology and within the bound;
- * its ApproximationError values are the certificates as they stood (not refined), the arrays are
- * written, and a warning says it was aborted. The flag is not cleared by the filter (nor, from
+ * its ApproximationError values are the certificates as they stood (not refined), the filter's
+ * own arrays and summary are written and the input's field data copied, but the input's point and
+ * cell data are not carried (that is a closest-point query per output point and cell), and
+ * warnings say so. The flag is not cleared by the filter (nor, from
  * ParaView 5.11's VTK on, by the pipeline): clear it before the next run. With VTK 9.3 or later
  * the filter asks CheckAbort(), and VTK's executive then replaces the output of an aborted filter
  * by an empty one flagged ABORTED. A run that
@@ -111,7 +120,7 @@ public:
   /// How MaximumHausdorffDistance is read.
   enum HausdorffDistanceModes
   {
-    RELATIVE_TO_DIAGONAL = 0, ///< a fraction of the input's bounding-box diagonal (default)
+    RELATIVE_TO_DIAGONAL = 0, ///< a fraction of the bounding-box diagonal of the surface's points (default)
     ABSOLUTE_DISTANCE = 1     ///< a distance in world units
   };
 
@@ -127,8 +136,9 @@ public:
   ///@{
   /**
    * Error bound delta on the two-sided Hausdorff distance between output and input, read according to
-   * HausdorffDistanceMode: by default a fraction of the input's bounding-box diagonal (default 0.002,
-   * i.e. 0.2%), else an absolute distance. Must be > 0; range [0, VTK_DOUBLE_MAX].
+   * HausdorffDistanceMode: by default a fraction of the bounding-box diagonal of the surface's points
+   * (those the triangles kept after cleaning use; isolated points ignored) (default 0.002, i.e.
+   * 0.2%), else an absolute distance. Must be > 0; range [0, VTK_DOUBLE_MAX].
    */
   vtkSetClampMacro(MaximumHausdorffDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumHausdorffDistance, double);

@@ -156,8 +156,9 @@ constexpr double MinDiagonal = 1e-50;
  *         coordinates, a surface whose size is out of range (a coordinate beyond +-MaxCoordinate, or
  *         a bounding-box diagonal below MinDiagonal: double precision cannot hold the products of
  *         lengths the certificates and angles need), or invalid options; the input is untouched.
- * When every input angle is already at least options.minAngle, the output is the input: phases 2 and
- * 4 are skipped and phase 3 finds nothing to do.
+ * When options.minAngle > 0 and every input angle is already at least options.minAngle, the output
+ * is the input: phases 2 and 4 are skipped and phase 3 finds nothing to do. With minAngle 0 the
+ * phases run as the options ask.
  */
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
   const ClosestPointQuery& query, const Options& options);

@@ -25,6 +25,7 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
+#include "vtkVersionMacros.h"
 
 #include <atomic>
 #include <chrono>
@@ -119,6 +120,40 @@ vtkSmartPointer<vtkPolyData> soupOf(vtkPolyData* pd)
     }
   }
   return makePolyData(q, c);
+}
+
+// A torus of n x m quads (n a multiple of 8, m even), where in every eighth ring two neighbouring
+// quads are one hexagon; a cell array InputCell holds each cell's id.
+vtkSmartPointer<vtkPolyData> quadTorus(int n, int m)
+{
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::vector<vtkIdType>> c;
+  const double R = 1.0, r = 0.4, pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      p.push_back({ (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+        r * std::sin(v) });
+    }
+  auto id = [n, m](int i, int j) { return static_cast<vtkIdType>((i % n) * m + (j % m)); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+      if (i % 8 == 0 && j % 2 == 0)
+      {
+        // two quads side by side as one hexagon (i, j) .. (i + 1, j + 2)
+        c.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i + 1, j + 2), id(i, j + 2),
+          id(i, j + 1) });
+      }
+      else if (i % 8 != 0)
+        c.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+  auto pd = makePolyData(p, c);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType k = 0; k < pd->GetNumberOfCells(); ++k)
+    ids->InsertNextValue(k);
+  pd->GetCellData()->AddArray(ids);
+  return pd;
 }
 
 vtkSmartPointer<vtkPolyData> transformed(vtkPolyData* pd, double scale, const double shift[3])
@@ -287,13 +322,18 @@ double minimumAngleOf(vtkPolyData* pd)
   return m;
 }
 
-// A valid remesh of `reference` (a triangle surface) within delta: all triangles, finite points,
-// 2-manifold, two-sided sampled distance within the bound, the MinimumAngle array honest and the
-// target reached where the filter says so. Returns the topology for further checks.
-Topology checkValid(vtkErrorBoundedRemesh* f, vtkPolyData* reference, const std::string& what)
+// A valid remesh of `reference` (a triangle surface) within delta (computed by the caller, e.g. by
+// boundOf, not taken from the filter): all triangles, finite points, 2-manifold, two-sided sampled
+// distance within the bound, the filter's bound and achieved error consistent with it, the
+// MinimumAngle array honest and the target reached where the filter says so. Returns the topology
+// for further checks.
+Topology checkValid(
+  vtkErrorBoundedRemesh* f, vtkPolyData* reference, const std::string& what, double delta)
 {
   vtkPolyData* out = f->GetOutput();
-  const double delta = f->GetAbsoluteErrorBound();
+  CHECK_MSG(delta > 0 && std::abs(f->GetAbsoluteErrorBound() - delta) <= 1e-12 * delta,
+    what + ": the filter's bound " + std::to_string(f->GetAbsoluteErrorBound()) + " for " +
+      std::to_string(delta));
   CHECK_MSG(out->GetNumberOfPolys() > 0, what);
   CHECK_MSG(out->GetPolys()->IsHomogeneous() == 3, what);
   CHECK_MSG(out->GetNumberOfVerts() + out->GetNumberOfLines() + out->GetNumberOfStrips() == 0, what);
@@ -330,6 +370,32 @@ bool sameGeometry(vtkPolyData* a, vtkPolyData* b)
     sameCells(a->GetPolys(), b->GetPolys());
 }
 
+// The points of a and b are equal in value, id by id (whatever their precision); the first few that
+// differ are printed.
+bool samePoints(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    std::fprintf(stderr, "  %lld points for %lld\n", static_cast<long long>(a->GetNumberOfPoints()),
+      static_cast<long long>(b->GetNumberOfPoints()));
+    return false;
+  }
+  int differ = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2])
+    {
+      if (differ++ < 3)
+        std::fprintf(stderr, "  point %lld: (%.17g, %.17g, %.17g) for (%.17g, %.17g, %.17g)\n",
+          static_cast<long long>(i), p[0], p[1], p[2], q[0], q[1], q[2]);
+    }
+  }
+  return differ == 0;
+}
+
 // Distance from x to cell c of pd (any cell type), by the cell's own EvaluatePosition.
 double distanceToCell(vtkPolyData* pd, vtkIdType c, const double x[3])
 {
@@ -351,7 +417,7 @@ void checkCellIds(vtkPolyData* input, vtkPolyData* out, const char* name, const 
   if (!ids)
     return;
   const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  const double tol = 1e-9 * input->GetLength();
+  const double tol = 1e-9 * diagonalOf(input);
   int wrong = 0;
   auto tris = polysOf(out);
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
@@ -387,7 +453,7 @@ TEST_CASE(BadInputTriangleSoupIsWelded)
   Log log;
   auto f = run(soup, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
-  const Topology t = checkValid(f, ref, "welded soup");
+  const Topology t = checkValid(f, ref, "welded soup", boundOf(f, ref));
   CHECK(t.Components == 1 && t.BoundaryLoops == 0 && t.Euler == 2);
   CHECK(field(f->GetOutput(), "WeldedPoints") == soup->GetNumberOfPoints() - ref->GetNumberOfPoints());
   CHECK(f->GetReachedMinimumAngle());
@@ -411,7 +477,7 @@ TEST_CASE(BadInputDuplicateTrianglesAreDropped)
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "Dropped 3 duplicate triangle"));
-  const Topology t = checkValid(f, ref, "duplicates");
+  const Topology t = checkValid(f, ref, "duplicates", boundOf(f, ref));
   CHECK(t.Euler == 2 && t.BoundaryLoops == 0);
   // two copies of one triangle (a closed "pillow" without volume) are one triangle
   Log log2;
@@ -467,7 +533,7 @@ TEST_CASE(BadInputDegenerateTriangles)
     Log log;
     auto f = run(makePolyData(q, t), log);
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology tp = checkValid(f, ref, "collinear sliver");
+    const Topology tp = checkValid(f, ref, "collinear sliver", boundOf(f, ref));
     CHECK(tp.Euler == 2 && tp.BoundaryLoops == 0);
     CHECK(f->GetReachedMinimumAngle());
   }
@@ -485,14 +551,14 @@ TEST_CASE(BadInputDegenerateTriangles)
     Log log;
     auto f = run(pd, log, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology tp = checkValid(f, ref, "coincident points");
+    const Topology tp = checkValid(f, ref, "coincident points", boundOf(f, ref));
     CHECK(tp.Euler == 2);
     // with welding, the two extra triangles repeat a point and are dropped: the sphere is left
     Log log2;
     auto g = run(pd, log2);
     CHECK(log2.Errors.empty());
     CHECK(log2.mentions(log2.Warnings, "Dropped 2 triangle(s) that repeat a point"));
-    checkValid(g, ref, "coincident points, welded");
+    checkValid(g, ref, "coincident points, welded", boundOf(g, ref));
   }
   // (c) a triangle whose three points coincide: dropped when welded (empty output), an error if not
   {
@@ -519,7 +585,7 @@ TEST_CASE(BadInputInconsistentOrientation)
   auto f = run(makePolyData(pointsOf(ref), t), log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "re-oriented"));
-  checkValid(f, ref, "inconsistent orientation");
+  checkValid(f, ref, "inconsistent orientation", boundOf(f, ref));
   CHECK_MSG(foldedFaces(f->GetOutput(), ref) == 0, "output faces point inwards");
 }
 
@@ -539,6 +605,7 @@ TEST_CASE(BadInputIsolatedVerticesAreIgnored)
   auto g = run(ref, logRef);
   CHECK_MSG(log.Errors.empty() && log.Warnings.empty(), all(log.Errors) + all(log.Warnings));
   CHECK(f->GetAbsoluteErrorBound() == g->GetAbsoluteErrorBound());
+  CHECK(std::abs(f->GetAbsoluteErrorBound() - boundOf(f, ref)) <= 1e-12 * boundOf(f, ref));
   CHECK_MSG(sameGeometry(f->GetOutput(), g->GetOutput()), "isolated points changed the result");
 }
 
@@ -567,9 +634,55 @@ TEST_CASE(BadInputMixedCells)
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK(log.mentions(log.Warnings, "1 vertex cell(s) and 1 line cell(s)"));
-  const Topology t = checkValid(f, surfaceOf(pd), "mixed cells");
+  auto surface = surfaceOf(pd);
+  const Topology t = checkValid(f, surface, "mixed cells", boundOf(f, surface));
   CHECK(t.Euler == 2 && t.BoundaryLoops == 0 && t.Components == 1);
   checkCellIds(pd, f->GetOutput(), "InputCell", "mixed cells");
+}
+
+TEST_CASE(BadInputShortCellsAreDropped)
+{
+  // polygons and strips with fewer than three points are dropped with one warning, like vertex and
+  // line cells: their ids are not read, so a bad id there is no error
+  auto ref = bareSphere(12);
+  const vtkIdType nt = ref->GetNumberOfPolys(), bad = 10 * ref->GetNumberOfPoints();
+  auto polys = polysOf(ref);
+  polys.insert(polys.begin(), { 0, bad }); // cell 0: two points, one of them not there
+  polys.push_back({});                      // an empty polygon, cell nt + 1
+  auto pd = makePolyData(pointsOf(ref), polys);
+  vtkNew<vtkCellArray> strips;
+  const vtkIdType s[2] = { 1, bad };
+  strips->InsertNextCell(2, s); // cell nt + 2
+  pd->SetStrips(strips);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    ids->InsertNextValue(c);
+  pd->GetCellData()->AddArray(ids);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK_MSG(log.mentions(log.Warnings,
+              "Dropped 2 polygon cell(s) and 1 triangle strip cell(s) with fewer than three points"),
+    all(log.Warnings));
+  const Topology t = checkValid(f, ref, "short cells", boundOf(f, ref));
+  CHECK(t.Euler == 2 && t.Components == 1);
+  // the sphere's triangles are cells 1 .. nt: the dropped cells keep their ids
+  auto oc = f->GetOutput()->GetCellData()->GetArray("InputCell");
+  CHECK(oc != nullptr);
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (vtkIdType c = 0; oc && c < oc->GetNumberOfTuples(); ++c)
+  {
+    lo = std::min(lo, oc->GetTuple1(c));
+    hi = std::max(hi, oc->GetTuple1(c));
+  }
+  CHECK_MSG(lo >= 1 && hi <= nt, std::to_string(lo) + " .. " + std::to_string(hi));
+  // a bad id in a cell that is kept is still an error
+  polys.front() = { 0, 1, bad };
+  Log log2;
+  auto g = run(makePolyData(pointsOf(ref), polys), log2);
+  CHECK(log2.mentions(log2.Errors, ("do not exist, e.g. point " + std::to_string(bad)).c_str()));
+  CHECK(g->GetOutput()->GetNumberOfCells() == 0);
 }
 
 TEST_CASE(BadInputNonFiniteCoordinates)
@@ -624,16 +737,17 @@ TEST_CASE(BadInputParametersOutOfRange)
     Log log;
     auto f = run(pd, log, [d](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(d); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    const Topology t = checkValid(f, pd, "huge bound");
+    const Topology t = checkValid(f, pd, "huge bound", boundOf(f, pd));
     CHECK(t.Euler == 2 && t.Components == 1);
   }
   // a tiny bound: the caps end the run, which stays valid
   {
+    auto small = bareSphere(6);
     Log log;
-    auto f = run(bareSphere(6), log,
+    auto f = run(small, log,
       [](vtkErrorBoundedRemesh* r) { r->SetMaximumHausdorffDistance(1e-9); });
     CHECK_MSG(log.Errors.empty(), all(log.Errors));
-    checkValid(f, bareSphere(6), "tiny bound");
+    checkValid(f, small, "tiny bound", boundOf(f, small));
   }
 }
 
@@ -655,7 +769,7 @@ TEST_CASE(BadInputSingleTriangle)
     CHECK(log.Errors.empty());
     CHECK(!f->GetReachedMinimumAngle());
     CHECK(log.mentions(log.Warnings, "keep an angle below"));
-    const Topology t = checkValid(f, pd, "needle");
+    const Topology t = checkValid(f, pd, "needle", boundOf(f, pd));
     CHECK(t.Euler == 1 && t.BoundaryLoops == 1);
   }
 }
@@ -711,6 +825,17 @@ TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
   for (vtkIdType i = 0; out && i < pd->GetNumberOfPoints(); ++i)
     worst = std::max(worst, std::abs(out->GetTuple1(i) - val->GetValue(i)));
   CHECK_MSG(worst < 1e-12, std::to_string(worst));
+  // the same icosahedron away from the origin, scaled: the adapter's recentring must give the
+  // points back bit for bit. x spans [-0.74, 1.48] (across 0) and z [-8.0, -5.8] (within a
+  // factor two); with the box centre subtracted and added back, 4 x coordinates came back changed.
+  const double shift[3] = { 0.37, 1.1, -6.9 };
+  auto moved = transformed(pd, 1.3, shift);
+  Log logMoved;
+  auto m = run(moved, logMoved);
+  CHECK_MSG(logMoved.Errors.empty() && logMoved.Warnings.empty(),
+    all(logMoved.Errors) + all(logMoved.Warnings));
+  CHECK_MSG(samePoints(m->GetOutput(), moved), "the translated icosahedron changed");
+  CHECK_MSG(sameGeometry(m->GetOutput(), moved), "the translated icosahedron changed");
   // an open patch of equilateral triangles
   std::vector<std::array<double, 3>> p;
   std::vector<std::vector<vtkIdType>> t;
@@ -730,12 +855,32 @@ TEST_CASE(BadInputPerfectMeshIsReturnedUnchanged)
   auto g = run(patch, log2, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(59); });
   CHECK(log2.Errors.empty() && log2.Warnings.empty());
   CHECK_MSG(sameGeometry(g->GetOutput(), patch), "the equilateral patch changed");
-  // theta = 0: every mesh is perfect, also one with needles
+  // the patch with x on [0.1, 1.0] (the box centre 0.55 did not give 0.1 back), y on [1.1, 1.62],
+  // z = -2.9 for every point
+  const double away[3] = { 0.1, 1.1, -2.9 };
+  auto far = transformed(patch, 0.1, away);
+  Log logFar;
+  auto gf = run(far, logFar, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(59); });
+  CHECK(logFar.Errors.empty() && logFar.Warnings.empty());
+  CHECK_MSG(samePoints(gf->GetOutput(), far), "the translated patch changed");
+  CHECK_MSG(sameGeometry(gf->GetOutput(), far), "the translated patch changed");
+  // theta = 0, which every mesh meets (sphere_uv has needles at its poles), does not switch the
+  // simplification off: it runs as asked; with it and the final relocation off, nothing changes
   auto uv = bareMesh("sphere_uv.vtp");
   Log log3;
   auto h = run(uv, log3, [](vtkErrorBoundedRemesh* r) { r->SetMinimumAngle(0); });
   CHECK(log3.Errors.empty());
-  CHECK_MSG(sameGeometry(h->GetOutput(), uv), "theta = 0 changed the mesh");
+  CHECK(field(h->GetOutput(), "SimplificationCollapses") > 0);
+  CHECK(h->GetOutput()->GetNumberOfPoints() < uv->GetNumberOfPoints());
+  checkValid(h, uv, "theta = 0", boundOf(h, uv));
+  Log log4;
+  auto h2 = run(uv, log4, [](vtkErrorBoundedRemesh* r) {
+    r->SetMinimumAngle(0);
+    r->InitialSimplificationOff();
+    r->FinalRelocationOff();
+  });
+  CHECK(log4.Errors.empty() && log4.Warnings.empty());
+  CHECK_MSG(sameGeometry(h2->GetOutput(), uv), "theta = 0 without the phases changed the mesh");
 }
 
 // ================================================================================================
@@ -746,7 +891,7 @@ TEST_CASE(EquivarianceUnderTranslationAndScaling)
   Log log;
   auto f0 = run(base, log);
   vtkPolyData* out0 = f0->GetOutput();
-  const double delta0 = f0->GetAbsoluteErrorBound();
+  const double delta0 = boundOf(f0, base);
   struct Case
   {
     double Scale;
@@ -781,7 +926,7 @@ TEST_CASE(EquivarianceUnderTranslationAndScaling)
     }
     // the guarantees on the transformed run, a similar vertex count, and the back-transformed output
     // within twice the bound of the original output (both are within the bound of the input)
-    checkValid(f, moved, what);
+    checkValid(f, moved, what, boundOf(f, moved));
     CHECK_MSG(f->GetReachedMinimumAngle() == f0->GetReachedMinimumAngle(), what);
     const double n0 = static_cast<double>(out0->GetNumberOfPoints());
     CHECK_MSG(std::abs(out->GetNumberOfPoints() - n0) <= 0.05 * n0,
@@ -806,8 +951,8 @@ double linear(const double x[3])
 TEST_CASE(ArraysPointDataInterpolated)
 {
   // a linear function is reproduced at every output vertex within |gradient| x delta: the value at
-  // the closest input point is exact, and the vertex is within delta of it. The soup case checks
-  // that values are read through the input's own point ids, not the welded ones.
+  // the closest input point is exact, and the vertex is within delta of it. (Welded copies of a
+  // point carry the same linear value, so the soup's ids are checked by the next case.)
   auto base = bareMesh("sphere_uv.vtp");
   for (bool soup : { false, true })
   {
@@ -835,7 +980,8 @@ TEST_CASE(ArraysPointDataInterpolated)
     auto f = run(pd, log);
     CHECK(log.Errors.empty() && log.Warnings.empty());
     vtkPolyData* out = f->GetOutput();
-    const double delta = f->GetAbsoluteErrorBound();
+    const double delta = boundOf(f, pd);
+    CHECK(std::abs(f->GetAbsoluteErrorBound() - delta) <= 1e-12 * delta);
     auto ol = out->GetPointData()->GetArray("Linear");
     auto ov = out->GetPointData()->GetVectors();
     auto oi = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("Integer"));
@@ -859,6 +1005,59 @@ TEST_CASE(ArraysPointDataInterpolated)
     CHECK_MSG(worstVec <= std::sqrt(2.0) * delta * (1 + 1e-6) + 1e-6, std::to_string(worstVec / delta));
     CHECK_MSG(worstInt <= 1000 * delta + 1.0, std::to_string(worstInt)); // rounded twice
   }
+}
+
+TEST_CASE(ArraysPointDataOfASoupComeFromTheFaceFound)
+{
+  // A soup whose three copies of each corner carry the id of their own face: interpolated through
+  // the input's own point ids, every output vertex gets exactly the id of one input triangle, and
+  // that triangle is among the nearest to the vertex (by a locator built here). Read through the
+  // welded ids, a vertex would get a blend of the ids of the faces that first used each corner.
+  auto base = bareMesh("sphere_uv.vtp");
+  auto pd = soupOf(base);
+  const vtkIdType nt = pd->GetNumberOfPolys();
+  vtkNew<vtkDoubleArray> face;
+  face->SetName("Face");
+  face->SetNumberOfTuples(pd->GetNumberOfPoints());
+  const auto tris = polysOf(pd);
+  for (vtkIdType t = 0; t < nt; ++t)
+    for (vtkIdType v : tris[t])
+      face->SetValue(v, static_cast<double>(t));
+  pd->GetPointData()->AddArray(face);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty() && log.Warnings.empty(), all(log.Errors) + all(log.Warnings));
+  vtkPolyData* out = f->GetOutput();
+  CHECK(field(out, "WeldedPoints") > 0);
+  auto of = out->GetPointData()->GetArray("Face");
+  CHECK(of && of->GetNumberOfTuples() == out->GetNumberOfPoints());
+  if (!of)
+    return;
+  vtkNew<vtkStaticCellLocator> loc;
+  loc->SetDataSet(pd);
+  loc->BuildLocator();
+  vtkNew<vtkGenericCell> cell;
+  const double tol = 1e-9 * diagonalOf(pd);
+  int notAnId = 0, notNearest = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3], cp[3], d2;
+    out->GetPoint(i, x);
+    const double v = of->GetTuple1(i);
+    const double t = std::round(v);
+    if (!(std::abs(v - t) <= 1e-9 * std::max(1.0, t)) || t < 0 || t >= nt)
+    {
+      ++notAnId;
+      continue;
+    }
+    vtkIdType cid;
+    int sub;
+    loc->FindClosestPoint(x, cp, cell, cid, sub, d2);
+    notNearest += distanceToCell(pd, static_cast<vtkIdType>(t), x) <= std::sqrt(d2) + tol ? 0 : 1;
+  }
+  CHECK_MSG(notAnId == 0, std::to_string(notAnId) + " of " +
+      std::to_string(out->GetNumberOfPoints()) + " vertices got a value that is no face id");
+  CHECK_MSG(notNearest == 0, std::to_string(notNearest) + " vertices got the id of a face not nearest");
 }
 
 TEST_CASE(ArraysCellDataFromClosestCell)
@@ -979,7 +1178,23 @@ TEST_CASE(ArraysSwitchedOff)
 // Faults
 TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
 {
+  // with a point and a cell array, which an aborted run does not carry (that took 20 to 40 ms
+  // after the request here, against 1 ms without them)
   auto input = bareMesh("genus2.vtp");
+  vtkNew<vtkDoubleArray> lin;
+  lin->SetName("Linear");
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    lin->InsertNextValue(linear(x));
+  }
+  input->GetPointData()->AddArray(lin);
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("InputCell");
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    cellIds->InsertNextValue(c);
+  input->GetCellData()->AddArray(cellIds);
   Log log;
   auto t0 = Clock::now();
   auto full = run(input, log);
@@ -1022,12 +1237,23 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     CHECK_MSG(after <= 0.1 * fullTime, what + ": " + std::to_string(after) + " s after the request");
     CHECK(l.Errors.empty());
     CHECK(l.mentions(l.Warnings, "aborted"));
-    const Topology t = checkValid(f, input, what);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    // the filter asks CheckAbort(), and VTK's executive replaces an aborted filter's output by an
+    // empty one
+    CHECK_MSG(f->GetOutput()->GetNumberOfCells() == 0, what + ": VTK >= 9.3 empties it");
+#else
+    const Topology t = checkValid(f, input, what, boundOf(f, input));
     const Topology ti = topologyOf(input);
     CHECK(t.Euler == ti.Euler && t.Components == ti.Components && t.BoundaryLoops == ti.BoundaryLoops);
-    // the flag is the caller's (VTK 9.2 of ParaView 5.11 and later leave it set): cleared, the next
-    // run gives the full result
+    vtkPolyData* out = f->GetOutput();
+    CHECK_MSG(!out->GetPointData()->GetArray("Linear") && !out->GetCellData()->GetArray("InputCell"),
+      what + ": input arrays carried after an abort");
+    CHECK(out->GetCellData()->GetArray("MinimumAngle") && out->GetCellData()->GetArray("ApproximationError"));
+    CHECK(l.mentions(l.Warnings, "point and cell arrays are not carried"));
+    // the flag is the caller's (VTK 9.2 of ParaView 5.11 leaves it set)
     CHECK(f->GetAbortExecute());
+#endif
+    // cleared, the next run gives the full result
     if (at != 0.5)
       continue;
     f->SetAbortExecute(0);
@@ -1035,6 +1261,8 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     f->Modified();
     f->Update();
     CHECK_MSG(sameGeometry(f->GetOutput(), full->GetOutput()), what + ": the rerun differs");
+    CHECK(f->GetOutput()->GetPointData()->GetArray("Linear") &&
+      f->GetOutput()->GetCellData()->GetArray("InputCell"));
   }
 }
 
@@ -1063,6 +1291,14 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
     f->SetInputData(inputs[i]);
     return f;
   };
+  std::vector<vtkSmartPointer<vtkPolyData>> before;
+  std::vector<vtkMTimeType> mtimes;
+  for (const auto& pd : inputs)
+  {
+    before.push_back(vtkSmartPointer<vtkPolyData>::New());
+    before.back()->DeepCopy(pd);
+    mtimes.push_back(pd->GetMTime());
+  }
   Log seqLog[N], parLog[N];
   std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> seq, par;
   auto t0 = Clock::now();
@@ -1092,6 +1328,11 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
     CHECK_MSG(sameArray(a->GetPointData()->GetArray("Linear"), b->GetPointData()->GetArray("Linear")), names[i]);
     CHECK_MSG(seqLog[i].Warnings.size() == parLog[i].Warnings.size(), names[i]);
   }
+  for (int i = 0; i < N; ++i)
+  {
+    CHECK_MSG(sameContent(inputs[i], before[i]), std::string(names[i]) + ": the input was modified");
+    CHECK_MSG(inputs[i]->GetMTime() == mtimes[i], names[i]);
+  }
   // two instances on one shared input object
   Log l1, l2;
   auto s1 = make(0, l1), s2 = make(0, l2);
@@ -1100,6 +1341,52 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   b.join();
   CHECK(sameGeometry(s1->GetOutput(), seq[0]->GetOutput()));
   CHECK(sameGeometry(s2->GetOutput(), seq[0]->GetOutput()));
+  CHECK_MSG(sameContent(inputs[0], before[0]), "the shared input was modified");
+  // one shared input made of quads and pentagons: each run triangulates its polygons (which once
+  // read the input's points through vtkPoints' scratch tuple, shared by the threads)
+  auto quads = quadTorus(32, 12);
+  vtkNew<vtkPolyData> quadsBefore;
+  quadsBefore->DeepCopy(quads);
+  const vtkMTimeType quadsTime = quads->GetMTime();
+  auto quadSurface = surfaceOf(quads);
+  Log lq;
+  auto ref = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+  lq.watch(ref);
+  ref->SetInputData(quads);
+  ref->Update();
+  CHECK_MSG(lq.Errors.empty(), all(lq.Errors));
+  checkValid(ref, quadSurface, "quad torus", boundOf(ref, quadSurface));
+  constexpr int Q = 4;
+  Log lqs[Q];
+  std::vector<vtkSmartPointer<vtkErrorBoundedRemesh>> shared;
+  for (int i = 0; i < Q; ++i)
+  {
+    shared.push_back(vtkSmartPointer<vtkErrorBoundedRemesh>::New());
+    lqs[i].watch(shared.back());
+    shared.back()->SetInputData(quads);
+  }
+  std::atomic<int> ready{ 0 };
+  std::vector<std::thread> qt;
+  for (int i = 0; i < Q; ++i)
+    qt.emplace_back([&, i]() {
+      ++ready;
+      while (ready.load() < Q)
+        std::this_thread::yield(); // start together
+      shared[i]->Update();
+    });
+  for (auto& t : qt)
+    t.join();
+  for (int i = 0; i < Q; ++i)
+  {
+    const std::string what = "quad torus, shared, thread " + std::to_string(i);
+    CHECK_MSG(sameGeometry(shared[i]->GetOutput(), ref->GetOutput()), what + ": differs");
+    CHECK_MSG(sameArray(shared[i]->GetOutput()->GetCellData()->GetArray("InputCell"),
+                ref->GetOutput()->GetCellData()->GetArray("InputCell")),
+      what);
+    CHECK_MSG(lqs[i].Warnings.size() == lq.Warnings.size(), what);
+  }
+  CHECK_MSG(sameContent(quads, quadsBefore), "the shared quad input was modified");
+  CHECK(quads->GetMTime() == quadsTime);
 }
 
 TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
@@ -1114,7 +1401,7 @@ TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
     });
     CHECK(log.Errors.empty());
     CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfIterations"), all(log.Warnings));
-    const Topology t = checkValid(f, input, "iteration cap");
+    const Topology t = checkValid(f, input, "iteration cap", boundOf(f, input));
     CHECK(t.Euler == 2 && t.Components == 1);
     CHECK(!f->GetReachedMinimumAngle());
   }
@@ -1128,7 +1415,7 @@ TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
     CHECK_MSG(log.mentions(log.Warnings, "MaximumNumberOfVertices"), all(log.Warnings));
     CHECK(f->GetOutput()->GetNumberOfPoints() <= cap);
     CHECK(!f->GetReachedMinimumAngle());
-    const Topology t = checkValid(f, cad, "vertex cap");
+    const Topology t = checkValid(f, cad, "vertex cap", boundOf(f, cad));
     CHECK(t.Euler == 2 && t.Components == 1);
   }
 }
