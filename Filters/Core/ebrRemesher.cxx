@@ -420,8 +420,15 @@ bool Remesher::setUp()
         lo = lo.cwiseMin(InP[v]);
         hi = hi.cwiseMax(InP[v]);
       }
+    // Cells of at least a quarter of the input faces' mean bounding-sphere diameter: on coarse inputs
+    // cells of extent / 64 made every face span thousands of cells (a face of an icosahedron about
+    // 15000, of a tetrahedron the whole grid), and inserting and testing them dominated the run. The
+    // grid only proposes candidates, so its cell size changes no result. Fine inputs keep extent / 64.
+    double meanDiameter = 0;
+    for (double r : InRadius)
+      meanDiameter += 2 * r / nt;
     GridO = lo;
-    GridH = std::max((hi - lo).maxCoeff() / 64.0, 1e-300);
+    GridH = std::max({ (hi - lo).maxCoeff() / 64.0, meanDiameter / 4, 1e-300 });
   }
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
