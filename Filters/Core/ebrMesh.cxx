@@ -276,6 +276,16 @@ Mesh::BuildReport Mesh::fromTriangles(
   {
     newVertex(points[p.first], p.first);
   }
+  // copies of one input vertex are consecutive in vc: link each run into a ring
+  for (size_t i = 0; i < vc.size();)
+  {
+    size_t j = i + 1;
+    while (j < vc.size() && vc[j].first == vc[i].first)
+      ++j;
+    for (size_t k = i; k < j; ++k)
+      VCopy[k] = static_cast<int>(k + 1 < j ? k + 1 : i);
+    i = j;
+  }
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       if (seamEdge[3 * f + k])
@@ -359,6 +369,7 @@ int Mesh::newVertex(const Vec3& p, int orig)
   VPos.push_back(p);
   VOut.push_back(Invalid);
   VOrig.push_back(orig);
+  VCopy.push_back(static_cast<int>(VPos.size()) - 1);
   VDeleted.push_back(0);
   VLocked.push_back(0);
   ++NumV;
@@ -513,7 +524,7 @@ bool Mesh::isCollapseOk(int h) const
     if (HFace[o1 ^ 1] == Invalid && HFace[o2 ^ 1] == Invalid)
       return false;
   }
-  if (vl == vr)
+  if (vl == vr || (vl != Invalid && vr != Invalid && sameSurfaceVertex(vl, vr)))
     return false;
   const bool b0 = isBoundaryVertex(v0), b1 = isBoundaryVertex(v1);
   const bool be = isBoundaryEdge(h >> 1);
@@ -530,20 +541,30 @@ bool Mesh::isCollapseOk(int h) const
     return false;
   if (vr != Invalid && !isBoundaryVertex(vr) && valence(vr) <= 3)
     return false;
-  // link condition: the common neighbours of v0 and v1 are exactly vl and vr
+  // link condition: the common neighbours of v0 and v1 are exactly vl and vr. On the glued surface
+  // (seam copies identified) v1's neighbours are those of all its copies, and v0 must not already be
+  // joined to another copy of v1 (the collapse would make a face with v1 twice).
   int a = VOut[v0], sa = a;
   do
   {
     int w = HTo[a];
+    if (w != v1 && sameSurfaceVertex(w, v1))
+      return false;
     if (w != v1 && w != vl && w != vr)
     {
-      int b = VOut[v1], sb = b;
+      int c1 = v1;
       do
       {
-        if (HTo[b] == w)
-          return false;
-        b = rotate(b);
-      } while (b != sb);
+        int b = VOut[c1], sb = b;
+        if (b != Invalid)
+          do
+          {
+            if (sameSurfaceVertex(HTo[b], w))
+              return false;
+            b = rotate(b);
+          } while (b != sb);
+        c1 = VCopy[c1];
+      } while (c1 != v1);
     }
     a = rotate(a);
   } while (a != sa);
@@ -626,14 +647,32 @@ bool Mesh::isFlipOk(int e) const
   const int h = 2 * e, o = h ^ 1;
   const int va = HTo[o], vb = HTo[h];
   const int vc = HTo[HNext[h]], vd = HTo[HNext[o]];
-  if (vc == vd)
-    return false;
-  if (findHalfedge(vc, vd) != Invalid)
+  if (sameSurfaceVertex(vc, vd) || surfaceNeighbours(vc, vd))
     return false;
   auto minValence = [&](int v) { return isBoundaryVertex(v) ? 2 : 3; };
   if (valence(va) <= minValence(va) || valence(vb) <= minValence(vb))
     return false;
   return true;
+}
+
+bool Mesh::surfaceNeighbours(int a, int b) const
+{
+  int ca = a;
+  do
+  {
+    if (VOut[ca] != Invalid)
+    {
+      int h = VOut[ca], s = h;
+      do
+      {
+        if (sameSurfaceVertex(HTo[h], b))
+          return true;
+        h = rotate(h);
+      } while (h != s);
+    }
+    ca = VCopy[ca];
+  } while (ca != a);
+  return false;
 }
 
 void Mesh::flip(int e)

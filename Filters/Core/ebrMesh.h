@@ -108,6 +108,10 @@ public:
   bool isLocked(int v) const { return VLocked[v] != 0; }
   void setLocked(int v, bool l) { VLocked[v] = l ? 1 : 0; }
   int originalVertex(int v) const { return VOrig[v]; }
+  /// Seam copies of one input vertex form a ring: the next copy (v itself when it has none).
+  int nextCopy(int v) const { return VCopy[v]; }
+  /// True if a and b are one vertex of the surface with its seams glued back (a == b, or two copies).
+  bool sameSurfaceVertex(int a, int b) const { return a == b || (VCopy[a] != a && VOrig[a] == VOrig[b]); }
   int faceVersion(int f) const { return FVersion[f]; }
   void touchFace(int f) { ++FVersion[f]; }
 
@@ -115,7 +119,8 @@ public:
   /**
    * Topological test for collapsing h = (v0 -> v1), removing v0 and keeping v1 (link condition, no
    * boundary pinching, no valence-2 vertex, boundary loops keep at least three edges). Geometry is the
-   * caller's business. Locked vertices may be kept but never removed.
+   * caller's business. Locked vertices may be kept but never removed. The link condition holds on the
+   * glued surface too: seam copies of one vertex count as that vertex.
    */
   bool isCollapseOk(int h) const;
   /**
@@ -131,7 +136,8 @@ public:
    */
   void collapse(int h);
 
-  /// True if interior edge e can be flipped: two faces, distinct apexes, no existing apex edge.
+  /// True if interior edge e can be flipped: two faces, distinct apexes, no existing apex edge (seam
+  /// copies count as one vertex).
   bool isFlipOk(int e) const;
   /**
    * Flips edge e, turning (va, vb | vc left, vd right) into (vc, vd). The two faces keep their ids.
@@ -172,10 +178,12 @@ private:
     HPrev[n] = h;
   }
   void adjustOutgoing(int v);
+  /// Is there an edge between a copy of a and a copy of b?
+  bool surfaceNeighbours(int a, int b) const;
   void removeLoop(int h);
 
   std::vector<Vec3> VPos;
-  std::vector<int> VOut, VOrig;
+  std::vector<int> VOut, VOrig, VCopy;
   std::vector<uint8_t> VDeleted, VLocked;
   std::vector<int> HTo, HNext, HPrev, HFace;
   std::vector<uint8_t> EDeleted;
