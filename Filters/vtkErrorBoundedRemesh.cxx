@@ -198,46 +198,71 @@ void triangleWeights(
   w[3 - i - j] = 0.0;
 }
 
+// How an array is named in the warnings: by its name, or by its index when it has none.
+std::string arrayLabel(const char* kind, int index, vtkAbstractArray* a)
+{
+  return a->GetName() ? std::string(kind) + " array " + a->GetName()
+                      : std::string("unnamed ") + kind + " array #" + std::to_string(index);
+}
+
 // Copies into `out` the arrays of `in` that can be carried (shared, not copied), with their attribute
 // roles. Arrays named in `reserved` are the filter's own (listed in `replaced`); the others that
-// cannot be carried are listed, with the reason, in `skipped`.
+// cannot be carried are listed, with the reason, in `skipped`: wrong length, not interpolable, ghost
+// flags, an attribute role `target` (the output's attributes) does not copy or interpolate (VTK's
+// flags, e.g. global ids), or a name an earlier array already has (VTK's name lookup finds the
+// first, and adding a second one by name would replace it). Unnamed arrays are carried.
 void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
-  const std::set<std::string>& reserved, vtkDataSetAttributes* out, std::vector<std::string>& skipped,
-  std::vector<std::string>& replaced)
+  const std::set<std::string>& reserved, vtkDataSetAttributes* target, vtkDataSetAttributes* out,
+  std::vector<std::string>& skipped, std::vector<std::string>& replaced)
 {
   const char* kind = interpolated ? "point" : "cell";
+  const int ctype = interpolated ? vtkDataSetAttributes::INTERPOLATE : vtkDataSetAttributes::COPYTUPLE;
+  std::set<std::string> names;
   for (int i = 0; i < in->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* a = in->GetAbstractArray(i);
     if (!a)
       continue;
-    const std::string name = a->GetName() ? a->GetName() : "(unnamed)";
-    if (reserved.count(name))
+    const std::string label = arrayLabel(kind, i, a);
+    if (a->GetName() && reserved.count(a->GetName()))
     {
-      replaced.push_back(std::string(kind) + " array " + name);
+      replaced.push_back(label);
       continue;
     }
     std::ostringstream why;
-    if (a->GetNumberOfTuples() != tuples)
+    std::vector<int> roles;
+    for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
+      if (in->GetAbstractAttribute(role) == a)
+        roles.push_back(role);
+    if (a->GetName() && !names.insert(a->GetName()).second)
+      why << "an earlier array has that name; the first is carried";
+    else if (a->GetNumberOfTuples() != tuples)
       why << a->GetNumberOfTuples() << " tuples for " << tuples << " " << kind << "s";
     else if (interpolated && !vtkDataArray::SafeDownCast(a))
       why << "a " << a->GetClassName() << " cannot be interpolated";
-    else if (name == vtkDataSetAttributes::GhostArrayName())
+    else if (a->GetName() && a->GetName() == std::string(vtkDataSetAttributes::GhostArrayName()))
       why << "ghost flags do not survive remeshing";
+    else
+      for (int role : roles)
+        if (!target->GetCopyAttribute(role, ctype))
+        {
+          why << "VTK does not carry " << vtkDataSetAttributes::GetAttributeTypeAsString(role)
+              << " attributes";
+          break;
+        }
     if (!why.str().empty())
     {
-      skipped.push_back(std::string(kind) + " array " + name + " (" + why.str() + ")");
+      skipped.push_back(label + " (" + why.str() + ")");
       continue;
     }
     const int at = out->AddArray(a);
-    for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
-      if (in->GetAbstractAttribute(role) == a)
-        out->SetActiveAttribute(at, role);
+    for (int role : roles)
+      out->SetActiveAttribute(at, role);
   }
 }
 
-// Names the arrays of `from` that `to` did not allocate (VTK does not interpolate or copy some
-// attributes, e.g. global ids).
+// Names the arrays of `from` that `to` did not allocate: a safety net behind selectArrays, which
+// leaves out what VTK's flags say it does not carry (unnamed arrays cannot be looked up here).
 void notAllocated(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const char* kind,
   std::vector<std::string>& skipped)
 {
@@ -322,12 +347,19 @@ int vtkErrorBoundedRemesh::RequestData(
     vtkWarningMacro(<< "Dropped " << nVerts << " vertex cell(s) and " << nLines
                     << " line cell(s): only surfaces are remeshed.");
   }
+  // The core indexes points and triangles with int: larger inputs are refused before any cast.
+  if (np > VTK_INT_MAX)
+  {
+    vtkErrorMacro(<< "The input has " << np << " points; the filter handles at most " << VTK_INT_MAX
+                  << ".");
+    return 0;
+  }
   // Every point a polygon or strip names must exist and, being surface, be finite: checked before
   // any triangulation sees the coordinates. Polygons and strips with fewer than three points are
   // dropped like vertex and line cells, so their ids are not read.
   std::vector<char> used(static_cast<size_t>(np), 0);
   {
-    vtkIdType badIds = 0, badIdExample = -1;
+    vtkIdType badIds = 0, badIdExample = -1, triangles = 0;
     for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
     {
       auto it = vtk::TakeSmartPointer(cells->NewIterator());
@@ -336,6 +368,7 @@ int vtkErrorBoundedRemesh::RequestData(
         vtkIdType n;
         const vtkIdType* ids;
         it->GetCurrentCell(n, ids);
+        triangles += n >= 3 ? n - 2 : 0;
         for (vtkIdType k = 0; n >= 3 && k < n; ++k)
           if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
           {
@@ -350,6 +383,12 @@ int vtkErrorBoundedRemesh::RequestData(
     {
       vtkErrorMacro(<< badIds << " cell corner(s) name points that do not exist, e.g. point "
                     << badIdExample << " (the input has " << np << " points).");
+      return 0;
+    }
+    if (triangles > VTK_INT_MAX)
+    {
+      vtkErrorMacro(<< "The input's polygons and strips make " << triangles
+                    << " triangles; the filter handles at most " << VTK_INT_MAX << ".");
       return 0;
     }
   }
@@ -617,6 +656,9 @@ int vtkErrorBoundedRemesh::RequestData(
   opt.allowFlips = this->AllowFlips;
   opt.finalRelocation = this->FinalRelocation;
   opt.maxVertices = this->MaximumNumberOfVertices;
+  // the core's default cap, 4 x (input vertices) + 1000, would overflow an int past 536 million
+  if (opt.maxVertices == 0 && std::count(used.begin(), used.end(), 1) > (VTK_INT_MAX - 1000) / 4)
+    opt.maxVertices = VTK_INT_MAX;
   opt.maxOperations = static_cast<long long>(this->MaximumNumberOfIterations);
   opt.certifyDepth = this->CertificationDepth;
   bool aborted = false; // the core stops exactly when this callback says so
@@ -711,7 +753,8 @@ int vtkErrorBoundedRemesh::RequestData(
     // point data: interpolated at the closest point on the input triangle, in its input point ids
     vtkNew<vtkPointData> fromPD;
     if (carryAttributes)
-      selectArrays(input->GetPointData(), np, true, {}, fromPD, skipped, replaced);
+      selectArrays(
+        input->GetPointData(), np, true, {}, output->GetPointData(), fromPD, skipped, replaced);
     if (fromPD->GetNumberOfArrays() > 0)
     {
       vtkPointData* outPD = output->GetPointData();
@@ -734,7 +777,8 @@ int vtkErrorBoundedRemesh::RequestData(
     vtkNew<vtkCellData> fromCD;
     if (carryAttributes)
       selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
-        { MinimumAngleArrayName(), ApproximationErrorArrayName() }, fromCD, skipped, replaced);
+        { MinimumAngleArrayName(), ApproximationErrorArrayName() }, output->GetCellData(), fromCD,
+        skipped, replaced);
     if (fromCD->GetNumberOfArrays() > 0)
     {
       vtkCellData* outCD = output->GetCellData();
@@ -751,13 +795,17 @@ int vtkErrorBoundedRemesh::RequestData(
     // field data: copied, the summary replaces arrays of the same name
     const std::set<std::string> summary(std::begin(summaryNames), std::end(summaryNames));
     vtkFieldData* inFD = input->GetFieldData();
+    std::set<std::string> fieldNames;
     for (int i = 0; inFD && i < inFD->GetNumberOfArrays(); ++i)
     {
       vtkAbstractArray* a = inFD->GetAbstractArray(i);
       if (!a)
         continue;
       if (a->GetName() && summary.count(a->GetName()))
-        replaced.push_back(std::string("field array ") + a->GetName());
+        replaced.push_back(arrayLabel("field", i, a));
+      else if (a->GetName() && !fieldNames.insert(a->GetName()).second)
+        skipped.push_back(
+          arrayLabel("field", i, a) + " (an earlier array has that name; the first is carried)");
       else
         output->GetFieldData()->AddArray(a);
     }

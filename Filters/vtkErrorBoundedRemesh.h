@@ -36,6 +36,8 @@
  *    point forming one fan): otherwise the filter fails with an error naming how many edges or
  *    points are at fault and one example point id (and, if points were welded, how to keep them
  *    apart).
+ *  - More than VTK_INT_MAX points, or polygons and strips making more than VTK_INT_MAX triangles,
+ *    are an error (the core indexes with int).
  *  - Points used by the surface must have finite coordinates: NaN or infinite ones are an error that
  *    names how many and one example. Points no cell uses (isolated vertices) are ignored, NaN or
  *    not, and are not in the output; they do not count in the bounding box.
@@ -77,8 +79,9 @@
  * is copied from the input cell closest to each output cell's centroid (a polygon or strip is one
  * cell, even though it was triangulated), field data is copied. Point arrays that cannot be
  * interpolated (strings and other non-numeric arrays), arrays whose length does not match the points
- * or cells, ghost arrays, and attributes VTK does not interpolate or copy (global ids) are not
- * carried and are named in one warning. Where an input array has the name of one of the filter's own
+ * or cells, ghost arrays, attributes VTK does not interpolate or copy (global ids), and every array
+ * but the first of several with one name are not carried and are named in one warning (an unnamed
+ * array by its index; unnamed arrays are carried otherwise). Where an input array has the name of one of the filter's own
  * output arrays (cell or field data), the filter's own wins, with a warning.
  *
  * Aborting (SetAbortExecute from a progress observer, or ParaView's abort button) stops the run at

@@ -242,14 +242,50 @@ bool sameContent(vtkPolyData* a, vtkPolyData* b)
     sameAttributes(a->GetCellData(), b->GetCellData()) && sameFields(a->GetFieldData(), b->GetFieldData());
 }
 
+// A deep copy of pd that keeps every array (vtkPolyData::DeepCopy adds them by name, which drops an
+// array whose name an earlier one has) with its position and attribute roles.
+vtkSmartPointer<vtkPolyData> copyOf(vtkPolyData* pd)
+{
+  vtkNew<vtkPolyData> structure;
+  structure->CopyStructure(pd);
+  auto c = vtkSmartPointer<vtkPolyData>::New();
+  c->DeepCopy(structure); // points and the four cell arrays
+  auto copyArrays = [](vtkFieldData* from, vtkFieldData* to) {
+    for (int i = 0; i < from->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* a = from->GetAbstractArray(i);
+      auto d = vtk::TakeSmartPointer(a->NewInstance());
+      d->DeepCopy(a);
+      d->SetName(nullptr);
+      to->AddArray(d); // unnamed: appended
+      d->SetName(a->GetName());
+    }
+  };
+  copyArrays(pd->GetFieldData(), c->GetFieldData());
+  for (auto attributes : { std::make_pair<vtkDataSetAttributes*, vtkDataSetAttributes*>(
+                             pd->GetPointData(), c->GetPointData()),
+         std::make_pair<vtkDataSetAttributes*, vtkDataSetAttributes*>(
+           pd->GetCellData(), c->GetCellData()) })
+  {
+    copyArrays(attributes.first, attributes.second);
+    for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
+      for (int i = 0; i < attributes.first->GetNumberOfArrays(); ++i)
+        if (attributes.first->GetAbstractAttribute(role) == attributes.first->GetAbstractArray(i))
+        {
+          attributes.second->SetActiveAttribute(i, role);
+          break;
+        }
+  }
+  return c;
+}
+
 // ---- running -----------------------------------------------------------------------------------
 // Runs a filter on pd (configured by `setup`), its messages in `log`, and checks that pd came back
 // unchanged: same content bit for bit, same modification time.
 vtkSmartPointer<vtkErrorBoundedRemesh> run(vtkPolyData* pd, Log& log,
   const std::function<void(vtkErrorBoundedRemesh*)>& setup = nullptr)
 {
-  vtkNew<vtkPolyData> before;
-  before->DeepCopy(pd);
+  auto before = copyOf(pd);
   const vtkMTimeType mtime = pd->GetMTime();
   auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
   log.watch(f);
@@ -1148,6 +1184,72 @@ TEST_CASE(ArraysThatCannotBeCarriedAreNamed)
   CHECK(field(out, "ElapsedSeconds") >= 0);
 }
 
+TEST_CASE(ArraysUnnamedAndDuplicateNames)
+{
+  // unnamed arrays are carried (VTK interpolates and copies them by position) and named by their
+  // index in the warning when they cannot be; of arrays sharing a name the first is carried, the
+  // others are named in the warning
+  auto pd = bareMesh("hemisphere.vtp");
+  const vtkIdType np = pd->GetNumberOfPoints(), nc = pd->GetNumberOfCells();
+  auto filled = [](vtkIdType n, const char* name, double v) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    if (name)
+      a->SetName(name);
+    a->SetNumberOfTuples(n);
+    a->Fill(v);
+    return a;
+  };
+  // AddArray replaces an array of the same name; one added unnamed and named afterwards (as a
+  // reader or a script may do) is a second array of that name
+  auto second = [](vtkFieldData* fd, vtkSmartPointer<vtkDoubleArray> a, const char* name) {
+    fd->AddArray(a);
+    a->SetName(name);
+  };
+  vtkPointData* ipd = pd->GetPointData();
+  ipd->AddArray(filled(np, nullptr, 3.0));    // #0
+  ipd->AddArray(filled(np, "Dup", 1.0));      // #1
+  second(ipd, filled(np, nullptr, 2.0), "Dup"); // #2
+  vtkNew<vtkIdTypeArray> gids;                // #3, unnamed global ids: VTK does not carry them
+  for (vtkIdType i = 0; i < np; ++i)
+    gids->InsertNextValue(i);
+  ipd->SetGlobalIds(gids);
+  vtkCellData* icd = pd->GetCellData();
+  icd->AddArray(filled(nc, "CDup", 4.0));
+  second(icd, filled(nc, nullptr, 5.0), "CDup");
+  vtkFieldData* ifd = pd->GetFieldData();
+  ifd->AddArray(filled(1, "FDup", 6.0));
+  second(ifd, filled(1, nullptr, 7.0), "FDup");
+  CHECK(ipd->GetNumberOfArrays() == 4 && icd->GetNumberOfArrays() == 2 && ifd->GetNumberOfArrays() == 2);
+  Log log;
+  auto f = run(pd, log);
+  CHECK_MSG(log.Errors.empty(), all(log.Errors));
+  CHECK_MSG(log.Warnings.size() == 1, all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "point array Dup (an earlier array has that name"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "cell array CDup (an earlier array has that name"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "field array FDup (an earlier array has that name"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "unnamed point array #3 (VTK does not carry GlobalIds"),
+    all(log.Warnings));
+  vtkPolyData* out = f->GetOutput();
+  auto range = [](vtkDataArray* a, double v) {
+    bool ok = a && a->GetNumberOfTuples() > 0;
+    for (vtkIdType i = 0; ok && i < a->GetNumberOfTuples(); ++i)
+      ok = std::abs(a->GetTuple1(i) - v) <= 1e-12 * v;
+    return ok;
+  };
+  vtkDataArray* unnamed = nullptr;
+  int unnamedCount = 0;
+  for (int i = 0; i < out->GetPointData()->GetNumberOfArrays(); ++i)
+    if (!out->GetPointData()->GetArrayName(i))
+    {
+      unnamed = out->GetPointData()->GetArray(i);
+      ++unnamedCount;
+    }
+  CHECK(unnamedCount == 1 && range(unnamed, 3.0));
+  CHECK(range(out->GetPointData()->GetArray("Dup"), 1.0));
+  CHECK(range(out->GetCellData()->GetArray("CDup"), 4.0));
+  CHECK(range(out->GetFieldData()->GetArray("FDup"), 6.0));
+}
+
 TEST_CASE(ArraysSwitchedOff)
 {
   auto pd = sphere(14); // with its normals
@@ -1295,8 +1397,7 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   std::vector<vtkMTimeType> mtimes;
   for (const auto& pd : inputs)
   {
-    before.push_back(vtkSmartPointer<vtkPolyData>::New());
-    before.back()->DeepCopy(pd);
+    before.push_back(copyOf(pd));
     mtimes.push_back(pd->GetMTime());
   }
   Log seqLog[N], parLog[N];
@@ -1345,8 +1446,7 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   // one shared input made of quads and pentagons: each run triangulates its polygons (which once
   // read the input's points through vtkPoints' scratch tuple, shared by the threads)
   auto quads = quadTorus(32, 12);
-  vtkNew<vtkPolyData> quadsBefore;
-  quadsBefore->DeepCopy(quads);
+  auto quadsBefore = copyOf(quads);
   const vtkMTimeType quadsTime = quads->GetMTime();
   auto quadSurface = surfaceOf(quads);
   Log lq;
