@@ -209,15 +209,15 @@ std::string arrayLabel(const char* kind, int index, vtkAbstractArray* a)
 // roles. Arrays named in `reserved` are the filter's own (listed in `replaced`); the others that
 // cannot be carried are listed, with the reason, in `skipped`: wrong length, not interpolable, ghost
 // flags, an attribute role `target` (the output's attributes) does not copy or interpolate (VTK's
-// flags, e.g. global ids), or a name an earlier array already has (VTK's name lookup finds the
-// first, and adding a second one by name would replace it). Unnamed arrays are carried.
+// flags, e.g. global ids), or the name of an array already carried (adding a second one by name
+// would replace it; the first that can be carried is). Unnamed arrays are carried.
 void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
   const std::set<std::string>& reserved, vtkDataSetAttributes* target, vtkDataSetAttributes* out,
   std::vector<std::string>& skipped, std::vector<std::string>& replaced)
 {
   const char* kind = interpolated ? "point" : "cell";
   const int ctype = interpolated ? vtkDataSetAttributes::INTERPOLATE : vtkDataSetAttributes::COPYTUPLE;
-  std::set<std::string> names;
+  std::set<std::string> carried;
   for (int i = 0; i < in->GetNumberOfArrays(); ++i)
   {
     vtkAbstractArray* a = in->GetAbstractArray(i);
@@ -234,8 +234,8 @@ void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
     for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
       if (in->GetAbstractAttribute(role) == a)
         roles.push_back(role);
-    if (a->GetName() && !names.insert(a->GetName()).second)
-      why << "an earlier array has that name; the first is carried";
+    if (a->GetName() && carried.count(a->GetName()))
+      why << "an earlier array with that name is carried";
     else if (a->GetNumberOfTuples() != tuples)
       why << a->GetNumberOfTuples() << " tuples for " << tuples << " " << kind << "s";
     else if (interpolated && !vtkDataArray::SafeDownCast(a))
@@ -258,6 +258,8 @@ void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
     const int at = out->AddArray(a);
     for (int role : roles)
       out->SetActiveAttribute(at, role);
+    if (a->GetName())
+      carried.insert(a->GetName());
   }
 }
 
@@ -805,7 +807,7 @@ int vtkErrorBoundedRemesh::RequestData(
         replaced.push_back(arrayLabel("field", i, a));
       else if (a->GetName() && !fieldNames.insert(a->GetName()).second)
         skipped.push_back(
-          arrayLabel("field", i, a) + " (an earlier array has that name; the first is carried)");
+          arrayLabel("field", i, a) + " (an earlier array with that name is carried)");
       else
         output->GetFieldData()->AddArray(a);
     }

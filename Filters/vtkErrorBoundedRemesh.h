@@ -79,8 +79,8 @@
  * is copied from the input cell closest to each output cell's centroid (a polygon or strip is one
  * cell, even though it was triangulated), field data is copied. Point arrays that cannot be
  * interpolated (strings and other non-numeric arrays), arrays whose length does not match the points
- * or cells, ghost arrays, attributes VTK does not interpolate or copy (global ids), and every array
- * but the first of several with one name are not carried and are named in one warning (an unnamed
+ * or cells, ghost arrays, attributes VTK does not interpolate or copy (global ids), and, of several
+ * arrays with one name, all but the first that can be carried are not carried and are named in one warning (an unnamed
  * array by its index; unnamed arrays are carried otherwise). Where an input array has the name of one of the filter's own
  * output arrays (cell or field data), the filter's own wins, with a warning.
  *

@@ -1187,8 +1187,8 @@ TEST_CASE(ArraysThatCannotBeCarriedAreNamed)
 TEST_CASE(ArraysUnnamedAndDuplicateNames)
 {
   // unnamed arrays are carried (VTK interpolates and copies them by position) and named by their
-  // index in the warning when they cannot be; of arrays sharing a name the first is carried, the
-  // others are named in the warning
+  // index in the warning when they cannot be; of arrays sharing a name the first that can be
+  // carried is, the others are named in the warning
   auto pd = bareMesh("hemisphere.vtp");
   const vtkIdType np = pd->GetNumberOfPoints(), nc = pd->GetNumberOfCells();
   auto filled = [](vtkIdType n, const char* name, double v) {
@@ -1213,20 +1213,22 @@ TEST_CASE(ArraysUnnamedAndDuplicateNames)
   for (vtkIdType i = 0; i < np; ++i)
     gids->InsertNextValue(i);
   ipd->SetGlobalIds(gids);
+  ipd->AddArray(filled(np / 2, "Half", 9.0));    // #4: too short
+  second(ipd, filled(np, nullptr, 8.0), "Half"); // #5: the first "Half" that can be carried
   vtkCellData* icd = pd->GetCellData();
   icd->AddArray(filled(nc, "CDup", 4.0));
   second(icd, filled(nc, nullptr, 5.0), "CDup");
   vtkFieldData* ifd = pd->GetFieldData();
   ifd->AddArray(filled(1, "FDup", 6.0));
   second(ifd, filled(1, nullptr, 7.0), "FDup");
-  CHECK(ipd->GetNumberOfArrays() == 4 && icd->GetNumberOfArrays() == 2 && ifd->GetNumberOfArrays() == 2);
+  CHECK(ipd->GetNumberOfArrays() == 6 && icd->GetNumberOfArrays() == 2 && ifd->GetNumberOfArrays() == 2);
   Log log;
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
   CHECK_MSG(log.Warnings.size() == 1, all(log.Warnings));
-  CHECK_MSG(log.mentions(log.Warnings, "point array Dup (an earlier array has that name"), all(log.Warnings));
-  CHECK_MSG(log.mentions(log.Warnings, "cell array CDup (an earlier array has that name"), all(log.Warnings));
-  CHECK_MSG(log.mentions(log.Warnings, "field array FDup (an earlier array has that name"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "point array Dup (an earlier array with that name is carried"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "cell array CDup (an earlier array with that name is carried"), all(log.Warnings));
+  CHECK_MSG(log.mentions(log.Warnings, "field array FDup (an earlier array with that name is carried"), all(log.Warnings));
   CHECK_MSG(log.mentions(log.Warnings, "unnamed point array #3 (VTK does not carry GlobalIds"),
     all(log.Warnings));
   vtkPolyData* out = f->GetOutput();
@@ -1246,6 +1248,8 @@ TEST_CASE(ArraysUnnamedAndDuplicateNames)
     }
   CHECK(unnamedCount == 1 && range(unnamed, 3.0));
   CHECK(range(out->GetPointData()->GetArray("Dup"), 1.0));
+  CHECK_MSG(log.mentions(log.Warnings, "point array Half ("), all(log.Warnings));
+  CHECK(range(out->GetPointData()->GetArray("Half"), 8.0));
   CHECK(range(out->GetCellData()->GetArray("CDup"), 4.0));
   CHECK(range(out->GetFieldData()->GetArray("FDup"), 6.0));
 }
