@@ -2252,7 +2252,10 @@ bool Remesher::run()
     extract();
     lap("escalation");
     if (Aborted || !(S.outputMinAngle > before.stats.outputMinAngle))
+    {
       Res = before;
+      S.aborted = Aborted; // an abort during the escalation is still reported (found by the fuzzer)
+    }
   }
   if (S.hitVertexCap)
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
