@@ -327,6 +327,166 @@ inline double cutBound(const Vec3 q[3], const double r1[3], const double r2[3], 
   return b;
 }
 
+/**
+ * Upper bound of the distance from the triangle q to a fan of triangles around the point o, from a
+ * partition of space into wedges around the axis (o, n): wedge s lies between the half-planes from
+ * the axis through w[s] and through w[(s + 1) % k], and its part of q is bounded by f(s, x), a
+ * convex function (the distance to the fan triangle (o, w[s], w[s + 1])). Each part is a convex
+ * polygon (q clipped by the two planes of its wedge), so its maximum is at the polygon's corners.
+ * The wedges cover space only if the w are in strictly increasing angle around n and each wedge
+ * spans less than half a turn: fanWedges() makes such rays. Which convex function bounds which
+ * wedge does not matter for the bound to hold (any triangle of the remesh is an upper bound of the
+ * distance to it), only for it to be tight. Stops early once the bound exceeds `stop`. meets[s]
+ * (optional, k entries): whether wedge s meets q, i.e. whether the bound rests on its function.
+ */
+template <class F>
+inline double wedgeBound(const Vec3 q[3], const Vec3& o, const Vec3& n, const Vec3* w, int k, F&& f,
+  double stop, bool* meets = nullptr)
+{
+  double b = 0;
+  for (int s = 0; s < k && b <= stop; ++s)
+  {
+    // q clipped by side(w[s]) >= 0 and side(w[s + 1]) <= 0, side(u)(x) = ((u - o) x (x - o)) . n
+    Vec3 poly[8], tmp[8];
+    int np = 3;
+    for (int j = 0; j < 3; ++j)
+      poly[j] = q[j];
+    for (int cut = 0; cut < 2 && np > 0; ++cut)
+    {
+      const Vec3 axis = (cut == 0 ? w[s] : w[(s + 1) % k]) - o;
+      const double sign = cut == 0 ? 1.0 : -1.0;
+      double val[8];
+      for (int j = 0; j < np; ++j)
+        val[j] = sign * axis.cross(poly[j] - o).dot(n);
+      int nt = 0;
+      for (int j = 0; j < np; ++j)
+      {
+        const int l = (j + 1) % np;
+        if (val[j] >= 0)
+          tmp[nt++] = poly[j];
+        if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
+          tmp[nt++] = poly[j] + (val[j] / (val[j] - val[l])) * (poly[l] - poly[j]);
+      }
+      np = nt;
+      for (int j = 0; j < np; ++j)
+        poly[j] = tmp[j];
+    }
+    if (meets)
+      meets[s] = np > 0;
+    for (int j = 0; j < np && b <= stop; ++j)
+      b = std::max(b, f(s, poly[j]));
+  }
+  return b;
+}
+
+/**
+ * The wedges around the axis (o, n) through the points w[0..k) (k >= 2, at most 16), for
+ * wedgeBound(): the points sorted by angle around n, plus a ray in the middle of every gap of half a
+ * turn or more, so that every wedge spans less than half a turn and together they cover space once.
+ * Wedge s starts at rays[s]; first[s] and second[s] are the indices of the two w whose gap holds it
+ * (the same two for both halves of a split gap). Returns the number of wedges, or 0 when no such
+ * partition exists (a zero normal, a point on the axis, two points in one direction).
+ */
+inline int fanWedges(
+  const Vec3& o, const Vec3& n, const Vec3* w, int k, Vec3* rays, int* first, int* second)
+{
+  constexpr int MaxIn = 16;
+  if (k < 2 || k > MaxIn || !(n.squaredNorm() > 0))
+    return 0;
+  const Vec3 nn = n.normalized();
+  Vec3 e1 = (w[0] - o) - (w[0] - o).dot(nn) * nn;
+  if (!(e1.squaredNorm() > 0))
+    return 0;
+  e1.normalize();
+  const Vec3 e2 = nn.cross(e1);
+  double ang[MaxIn];
+  int order[MaxIn];
+  for (int i = 0; i < k; ++i)
+  {
+    ang[i] = std::atan2((w[i] - o).dot(e2), (w[i] - o).dot(e1));
+    order[i] = i;
+  }
+  std::sort(order, order + k, [&](int x, int y) { return ang[x] < ang[y]; });
+  int m = 0;
+  for (int i = 0; i < k; ++i)
+  {
+    const int a = order[i], b = order[(i + 1) % k];
+    double span = ang[b] - ang[a];
+    if (i == k - 1)
+      span += 2 * Pi;
+    rays[m] = w[a];
+    first[m] = a;
+    second[m++] = b;
+    if (span >= Pi - 1e-9)
+    {
+      // a ray in the middle of the gap
+      const double mid = ang[a] + 0.5 * span;
+      rays[m] = o + std::cos(mid) * e1 + std::sin(mid) * e2;
+      first[m] = a;
+      second[m++] = b;
+    }
+  }
+  for (int s = 0; s < m; ++s)
+    if (!((rays[s] - o).cross(rays[(s + 1) % m] - o).dot(n) > 0))
+      return 0; // the same direction twice, or still half a turn (rounding)
+  return m;
+}
+
+/**
+ * Completes the wedges of fanWedges() (m of them, at most 32) for wedgeBound() where some have no
+ * fan triangle (cand[s] < 0: a gap, at a boundary or where a fan triangle is not a candidate). Every
+ * gap wedge is split in the middle, and a run of gap wedges takes the candidate of the wedge before
+ * it for its first half and of the wedge after it for its second half, so that points of a gap next
+ * to a fan triangle (a piece touching the gap by rounding) are bounded by that triangle. rays and
+ * cand must hold 2 m entries. Returns the new number of wedges, 0 if no wedge has a candidate.
+ */
+inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int m)
+{
+  constexpr int Max = 64;
+  bool any = false;
+  for (int s = 0; s < m; ++s)
+    any = any || cand[s] >= 0;
+  if (!any || m > Max / 2)
+    return 0;
+  const Vec3 nn = n.normalized();
+  auto dir = [&](const Vec3& x) {
+    Vec3 d = x - o;
+    d -= d.dot(nn) * nn;
+    return d.normalized();
+  };
+  Vec3 r[Max];
+  int c[Max], k = 0;
+  for (int s = 0; s < m; ++s)
+  {
+    r[k] = rays[s];
+    c[k++] = cand[s];
+    if (cand[s] < 0)
+    {
+      // (each wedge spans less than half a turn, so the sum is strictly inside it)
+      r[k] = o + dir(rays[s]) + dir(rays[(s + 1) % m]);
+      c[k++] = -1;
+    }
+  }
+  for (int i = 0; i < k; ++i)
+  {
+    const int before = (i + k - 1) % k;
+    if (c[i] >= 0 || c[before] < 0)
+      continue;
+    int len = 0;
+    while (c[(i + len) % k] < 0)
+      ++len;
+    const int prev = c[before], next = c[(i + len) % k];
+    for (int t = 0; t < len; ++t)
+      c[(i + t) % k] = t < len / 2 ? prev : next;
+  }
+  for (int s = 0; s < k; ++s)
+  {
+    rays[s] = r[s];
+    cand[s] = c[s];
+  }
+  return k;
+}
+
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
 inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -116,6 +116,73 @@ struct Cand
   double distance(const Vec3& x) const { return std::sqrt(T.closest(x)); }
 };
 
+// A fan triangle (v, A, B) of a wedge bound, and the id its distance function is called with.
+struct FanTri
+{
+  Vec3 A, B;
+  int Id;
+};
+constexpr int MaxFan = 16;
+
+// Upper bound of the distance from the triangle q to the fan `tris` around v (at most MaxFan
+// triangles), from wedges around the axis (v, n) (ebrGeometry.h: fanWedges, fillFanGaps,
+// wedgeBound), each bounded by dist(id, x); Inf where the fan gives no partition. `used` gets the
+// ids the bound rests on (nused of them, at most 4 MaxFan): those of the wedges that meet q.
+template <class F>
+double fanBound(const Vec3 q[3], const Vec3& v, const Vec3& n, const FanTri* tris, int nt, F&& dist,
+  double stop, int* used, int& nused)
+{
+  nused = 0;
+  if (nt > MaxFan)
+    return Inf;
+  Vec3 ring[MaxFan];
+  int pair[MaxFan][2], nr = 0;
+  for (int t = 0; t < nt; ++t)
+    for (int u = 0; u < 2; ++u)
+    {
+      const Vec3& x = u == 0 ? tris[t].A : tris[t].B;
+      int r = -1;
+      for (int k = 0; k < nr && r < 0; ++k)
+        if (ring[k] == x)
+          r = k;
+      if (r < 0)
+      {
+        if (nr == MaxFan)
+          return Inf;
+        ring[nr] = x;
+        r = nr++;
+      }
+      pair[t][u] = r;
+    }
+  Vec3 rays[4 * MaxFan];
+  int first[2 * MaxFan], second[2 * MaxFan], cand[4 * MaxFan];
+  const int nw = fanWedges(v, n, ring, nr, rays, first, second);
+  if (nw == 0)
+    return Inf;
+  // each wedge between the two rays of a fan triangle is bounded by that triangle; a gap (a
+  // boundary, or a fan triangle that is not a candidate) by its neighbours'
+  bool any = false;
+  for (int s = 0; s < nw; ++s)
+  {
+    cand[s] = -1;
+    for (int t = 0; t < nt; ++t)
+      if ((pair[t][0] == first[s] && pair[t][1] == second[s]) ||
+        (pair[t][0] == second[s] && pair[t][1] == first[s]))
+        cand[s] = tris[t].Id;
+    any = any || cand[s] >= 0;
+  }
+  const int nb = any ? fillFanGaps(v, n, rays, cand, nw) : 0;
+  if (nb == 0)
+    return Inf;
+  bool meets[4 * MaxFan];
+  const double b = wedgeBound(
+    q, v, n, rays, nb, [&](int s, const Vec3& x) { return dist(cand[s], x); }, stop, meets);
+  for (int s = 0; s < nb; ++s)
+    if (meets[s] && std::find(used, used + nused, cand[s]) == used + nused)
+      used[nused++] = cand[s];
+  return nused > 0 ? b : Inf;
+}
+
 struct Certificate
 {
   std::vector<double> TriBound;            // per Proposal::Tris, remesh-to-input bound
@@ -228,11 +295,15 @@ private:
   };
   struct IPiece
   {
-    int P[3]; // rows
-    int W[3]; // witnesses (candidate indices)
+    Vec3 Q[3];
+    int Off, N; // candidate subset: PIdx[Off, Off + N), corner entries PVal[3 (Off + k) + j]
+    int W[3];   // witnesses (candidate indices)
+    int FanOff, FanN; // more witnesses (a wedge bound's fan): FanWit[FanOff, FanOff + FanN)
     int Depth;
     double Lower, Upper;
   };
+  std::vector<int> PIdx, RootIdx, FanWit;
+  std::vector<double> PVal, RootRows, MidVal;
   void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
   mutable std::vector<RPiece> RPool;
   mutable std::vector<std::pair<double, int>> RHeap;
@@ -306,7 +377,7 @@ private:
   int MaxV = 0;
   bool Aborted = false;
   double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0;
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -333,7 +404,6 @@ private:
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
-  std::vector<double> Rows; // certification scratch
 };
 
 // ================================================================================================
@@ -698,6 +768,41 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
         upper = std::min(upper, b);
       }
   }
+  // The piece holds an input vertex u (the corners' closest input faces share it), where neither one
+  // face nor a hinge bounds it short of refining to the size of delta: wedges around the axis
+  // through u along the piece's normal, each bounded by its face of u's fan.
+  if (upper > limit && nc >= 2 && pc.Lower <= limit)
+  {
+    const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
+    for (int a = 0; a < 3 && upper > limit && std::isfinite(n.squaredNorm()) && n.squaredNorm() > 0; ++a)
+    {
+      const int u = InT[cand[0]][a];
+      bool common = true;
+      for (int i = 1; i < nc; ++i)
+        common = common && (InT[cand[i]][0] == u || InT[cand[i]][1] == u || InT[cand[i]][2] == u);
+      if (!common || InVFStart[u + 1] - InVFStart[u] > MaxFan)
+        continue;
+      // (where u is far from the piece's plane, the point of the piece on u's axis is about as far
+      // from the fan and the bound cannot succeed: measured to cost more than it saves)
+      if (std::abs(n.dot(InP[u] - q[0])) > 0.5 * limit * std::sqrt(n.squaredNorm()))
+        continue;
+      FanTri fan[MaxFan];
+      int nt = 0;
+      for (int i = InVFStart[u]; i < InVFStart[u + 1]; ++i)
+      {
+        const int f = InVF[i];
+        const auto& t = InT[f];
+        const int k = t[0] == u ? 0 : t[1] == u ? 1 : 2;
+        fan[nt++] = { InP[t[(k + 1) % 3]], InP[t[(k + 2) % 3]], f };
+      }
+      int used[4 * MaxFan], nused = 0;
+      ++RFans;
+      const double b = fanBound(
+        q, InP[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
+        used, nused);
+      upper = std::min(upper, b);
+    }
+  }
   pc.Upper = upper;
 }
 
@@ -784,6 +889,16 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
 // triangles (a subset of the remesh: distances to it can only be larger, the safe side), best first
 // as above. The witnesses are the candidates the final frontier's bounds rest on.
+//
+// Each piece keeps its own candidate subset, with the candidates' distances at its three corners.
+// A candidate is dropped from a piece (and so from all its sub-pieces) once its distance is provably
+// above the limit everywhere on the piece: smallest corner entry minus the cover radius (the
+// distance to a triangle is 1-Lipschitz, and every point of the piece is within the cover radius of
+// a corner). Such a candidate cannot make any decision there: a piece is certified only by entries
+// at or below the limit, and where a corner's nearest candidate is above the limit the violation
+// is proven whichever candidates are kept. So the bound, the decisions and the witnesses are those
+// of the full candidate set, and a piece costs its local candidates, not all of them (an input face
+// under hundreds of small remesh faces was measured at 2 million entries per certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
   std::vector<int>& witnesses, bool sharedRows)
 {
@@ -791,65 +906,122 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
   witnesses.clear();
   if (nc == 0)
     return Inf;
-  // Rows: for each point, its position (3 doubles) then its distance to every candidate
-  const int stride = 3 + nc;
-  Rows.clear();
-  // A row entry only has to be exact where it can decide something: at or below `limit`. Above it,
-  // any value in (limit, true distance] leads to the same decisions (a piece is certified only by
-  // entries <= limit, and a lower bound above the limit is still a proof of violation). So where a
-  // cheap lower bound of the distance already exceeds the limit, that bound is stored instead:
-  // the bounding sphere at the root, and at a midpoint the parent corners' entries minus the
-  // distance to them (the distance to a triangle is 1-Lipschitz).
-  auto addRow = [&](const Vec3& x, int ra, int rb, double half) {
-    int id = static_cast<int>(Rows.size() / stride);
-    Rows.push_back(x[0]);
-    Rows.push_back(x[1]);
-    Rows.push_back(x[2]);
-    for (int i = 0; i < nc; ++i)
-    {
-      const auto& c = cands[i];
-      double lb;
-      if (ra >= 0)
-        lb = std::max(Rows[ra * stride + 3 + i], Rows[rb * stride + 3 + i]) - half;
-      else
-        lb = (x - c.Center).norm() - c.Radius;
-      ++IEntries;
-      if (!(lb > limit))
-        ++IExact;
-      Rows.push_back(lb > limit ? lb : c.distance(x));
-    }
-    return id;
+  // A corner entry only has to be exact where it can decide something: at or below `limit`. Above
+  // it, any value in (limit, true distance] leads to the same decisions (see above). So where a
+  // cheap lower bound of the distance already exceeds the limit, that bound is stored instead: the
+  // bounding sphere at the root, and at a midpoint the parent corners' entries minus the distance to
+  // them.
+  auto entry = [&](const Cand& c, const Vec3& x, double lb) {
+    ++IEntries;
+    if (lb > limit)
+      return lb;
+    ++IExact;
+    return c.distance(x);
   };
-  auto rowPos = [&](int r) { return Vec3(Rows[r * stride], Rows[r * stride + 1], Rows[r * stride + 2]); };
-  auto eval = [&](IPiece& pc) {
-    const double* r[3] = { &Rows[pc.P[0] * stride + 3], &Rows[pc.P[1] * stride + 3],
-      &Rows[pc.P[2] * stride + 3] };
-    double lower = 0;
-    int arg[3] = { 0, 0, 0 };
-    for (int j = 0; j < 3; ++j)
+  // root corners: full rows, shared between the input faces of one certify() call (sharedRows)
+  const auto& T = InT[t];
+  RootRows.resize(3 * static_cast<size_t>(nc));
+  for (int j = 0; j < 3; ++j)
+  {
+    const int v = T[j];
+    double* row = &RootRows[j * static_cast<size_t>(nc)];
+    if (sharedRows)
     {
-      double m = Inf;
-      for (int i = 0; i < nc; ++i)
-        if (r[j][i] < m)
-        {
-          m = r[j][i];
-          arg[j] = i;
-        }
-      lower = std::max(lower, m);
-    }
-    double conv = Inf;
-    int convArg = 0;
-    for (int i = 0; i < nc; ++i)
-    {
-      double m = std::max({ r[0][i], r[1][i], r[2][i] });
-      if (m < conv)
+      if (VRowStamp.size() != InP.size())
       {
-        conv = m;
-        convArg = i;
+        VRowStamp.assign(InP.size(), 0);
+        VRowOffset.assign(InP.size(), 0);
+      }
+      if (VRowBase != VRowNow)
+      {
+        VRowBase = VRowNow;
+        VRowData.clear();
+      }
+      if (VRowStamp[v] == VRowNow)
+      {
+        std::copy_n(VRowData.begin() + VRowOffset[v], nc, row);
+        continue;
       }
     }
-    const Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
-    const double lip = lower + coverRadius(q[0], q[1], q[2]);
+    const Vec3& x = InP[v];
+    for (int i = 0; i < nc; ++i)
+      row[i] = entry(cands[i], x, (x - cands[i].Center).norm() - cands[i].Radius);
+    if (sharedRows)
+    {
+      // first use of this corner in this certify() call: keep its row
+      VRowOffset[v] = static_cast<int>(VRowData.size());
+      VRowData.insert(VRowData.end(), row, row + nc);
+      VRowStamp[v] = VRowNow;
+    }
+  }
+  if (RootIdx.size() < static_cast<size_t>(nc))
+  {
+    const int old = static_cast<int>(RootIdx.size());
+    RootIdx.resize(nc);
+    for (int i = old; i < nc; ++i)
+      RootIdx[i] = i;
+  }
+  PIdx.clear();
+  PVal.clear();
+  FanWit.clear();
+  const Vec3 faceNormal3 = (InP[T[1]] - InP[T[0]]).cross(InP[T[2]] - InP[T[0]]);
+  const bool haveNormal =
+    faceNormal3.squaredNorm() > 0 && std::isfinite(faceNormal3.squaredNorm());
+  // A piece with corners q, from the parent's subset idx[0..n) and its entries src[j][k] at the
+  // piece's corner j: bounds, witnesses and the kept subset (appended to PIdx / PVal).
+  auto makePiece = [&](IPiece& pc, const Vec3 q[3], const double* const src[3], const int* idx,
+                     int n, int stride) {
+    for (int j = 0; j < 3; ++j)
+      pc.Q[j] = q[j];
+    const double cover = coverRadius(q[0], q[1], q[2]);
+    if (PIdx.capacity() < PIdx.size() + n)
+      PIdx.reserve(std::max(2 * PIdx.capacity(), PIdx.size() + n));
+    if (PVal.capacity() < PVal.size() + 3 * static_cast<size_t>(n))
+      PVal.reserve(std::max(2 * PVal.capacity(), PVal.size() + 3 * static_cast<size_t>(n)));
+    pc.Off = static_cast<int>(PIdx.size());
+    pc.FanOff = pc.FanN = 0;
+    double m[3] = { Inf, Inf, Inf };
+    int arg[3] = { 0, 0, 0 }, argK[3] = { 0, 0, 0 };
+    double conv = Inf;
+    int convArg = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = src[0][k * stride], b = src[1][k * stride], c = src[2][k * stride];
+      const int i = idx[k];
+      if (a < m[0])
+      {
+        m[0] = a;
+        arg[0] = i;
+        argK[0] = k;
+      }
+      if (b < m[1])
+      {
+        m[1] = b;
+        arg[1] = i;
+        argK[1] = k;
+      }
+      if (c < m[2])
+      {
+        m[2] = c;
+        arg[2] = i;
+        argK[2] = k;
+      }
+      const double mx = std::max({ a, b, c });
+      if (mx < conv)
+      {
+        conv = mx;
+        convArg = i;
+      }
+      if (std::min({ a, b, c }) - cover > limit)
+        continue; // above the limit everywhere on the piece
+      PIdx.push_back(i);
+      PVal.push_back(a);
+      PVal.push_back(b);
+      PVal.push_back(c);
+    }
+    pc.N = static_cast<int>(PIdx.size()) - pc.Off;
+    const double lower = std::max({ m[0], m[1], m[2] });
+    const double lip = lower + cover;
     pc.Lower = lower;
     if (conv <= lip)
     {
@@ -898,7 +1070,9 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
           if (shared != 2 || own1 == 3 || own2 == 3 ||
             !hingePlane(*v1[s1[0]], *v1[s1[1]], *v1[own1], *v2[own2], normal))
             continue;
-          const double r1[3] = { r[0][i1], r[1][i1], r[2][i1] }, r2[3] = { r[0][i2], r[1][i2], r[2][i2] };
+          const int k1 = argK[a], k2 = argK[b];
+          const double r1[3] = { src[0][k1 * stride], src[1][k1 * stride], src[2][k1 * stride] };
+          const double r2[3] = { src[0][k2 * stride], src[1][k2 * stride], src[2][k2 * stride] };
           const double bnd = cutBound(
             q, r1, r2, *v1[s1[0]], normal,
             [&](const Vec3& x) { return c1.distance(x); },
@@ -910,47 +1084,68 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
             pc.W[1] = i2;
           }
         }
+    // The piece holds a remesh vertex v (its corners' closest candidates share it), where neither
+    // one candidate nor a hinge bounds it short of refining to the size of delta: a partition into
+    // wedges around the axis through v along the input face's normal, each bounded by its fan
+    // triangle. The triangles of the wedges that meet the piece are its witnesses.
+    if (pc.Upper > limit && lower <= limit && haveNormal)
+    {
+      const Cand& c0 = cands[arg[0]];
+      const Vec3* vs[3] = { &c0.A, &c0.B, &c0.C };
+      auto has = [](const Cand& c, const Vec3& x) { return c.A == x || c.B == x || c.C == x; };
+      for (int a = 0; a < 3 && pc.Upper > limit; ++a)
+      {
+        const Vec3 v = *vs[a];
+        if (!has(cands[arg[1]], v) || !has(cands[arg[2]], v))
+          continue;
+        FanTri fan[MaxFan];
+        int nt = 0;
+        bool ok = true;
+        for (int k = 0; k < n && ok; ++k)
+        {
+          const Cand& c = cands[idx[k]];
+          const Vec3 *o1, *o2;
+          if (c.A == v)
+            o1 = &c.B, o2 = &c.C;
+          else if (c.B == v)
+            o1 = &c.C, o2 = &c.A;
+          else if (c.C == v)
+            o1 = &c.A, o2 = &c.B;
+          else
+            continue;
+          ok = nt < MaxFan;
+          if (ok)
+            fan[nt++] = { *o1, *o2, idx[k] };
+        }
+        if (!ok)
+          continue;
+        ++IFans;
+        int used[4 * MaxFan], nused = 0;
+        const double bnd = fanBound(
+          q, v, faceNormal3, fan, nt, [&](int id, const Vec3& x) { return cands[id].distance(x); },
+          limit, used, nused);
+        if (bnd < pc.Upper)
+        {
+          ++IFanWins;
+          pc.Upper = bnd;
+          pc.W[0] = pc.W[1] = pc.W[2] = used[0];
+          pc.FanOff = static_cast<int>(FanWit.size());
+          pc.FanN = nused;
+          FanWit.insert(FanWit.end(), used, used + nused);
+        }
+      }
+    }
   };
   auto less = [](const IPiece& x, const IPiece& y) { return x.Upper < y.Upper; };
   auto& heap = IHeap;
   heap.clear();
-  const auto& T = InT[t];
   IPiece root;
-  for (int j = 0; j < 3; ++j)
   {
-    const int v = T[j];
-    if (!sharedRows)
-    {
-      root.P[j] = addRow(InP[v], -1, -1, 0);
-      continue;
-    }
-    if (VRowStamp.size() != InP.size())
-    {
-      VRowStamp.assign(InP.size(), 0);
-      VRowOffset.assign(InP.size(), 0);
-    }
-    if (VRowStamp[v] != VRowNow)
-    {
-      // first use of this corner in this certify() call: compute its row and keep it
-      if (VRowBase != VRowNow)
-      {
-        VRowBase = VRowNow;
-        VRowData.clear();
-      }
-      root.P[j] = addRow(InP[v], -1, -1, 0);
-      VRowOffset[v] = static_cast<int>(VRowData.size());
-      VRowData.insert(
-        VRowData.end(), Rows.begin() + root.P[j] * stride, Rows.begin() + (root.P[j] + 1) * stride);
-      VRowStamp[v] = VRowNow;
-    }
-    else
-    {
-      root.P[j] = static_cast<int>(Rows.size() / stride);
-      Rows.insert(Rows.end(), VRowData.begin() + VRowOffset[v], VRowData.begin() + VRowOffset[v] + stride);
-    }
+    const Vec3 q[3] = { InP[T[0]], InP[T[1]], InP[T[2]] };
+    const double* src[3] = { &RootRows[0], &RootRows[nc], &RootRows[2 * static_cast<size_t>(nc)] };
+    root.Depth = 0;
+    makePiece(root, q, src, RootIdx.data(), nc, 1);
   }
-  root.Depth = 0;
-  eval(root);
   ++ICalls;
   double lower = root.Lower;
   heap.push_back(root);
@@ -968,16 +1163,15 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       break;
     }
     std::pop_heap(heap.begin(), heap.end(), less);
-    IPiece pc = heap.back();
+    const IPiece pc = heap.back();
     heap.pop_back();
     budget -= 1;
     ++ISplits;
     int e = 0;
     double best = -1;
-    Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
     for (int k = 0; k < 3; ++k)
     {
-      double l = (q[(k + 1) % 3] - q[k]).squaredNorm();
+      double l = (pc.Q[(k + 1) % 3] - pc.Q[k]).squaredNorm();
       if (l > best)
       {
         best = l;
@@ -985,26 +1179,45 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       }
     }
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
-    const int m = addRow(0.5 * (q[i0] + q[i1]), pc.P[i0], pc.P[i1], 0.5 * std::sqrt(best));
-    const int kids[2][3] = { { pc.P[i0], m, pc.P[i2] }, { m, pc.P[i1], pc.P[i2] } };
-    for (const auto& k : kids)
+    const Vec3 mid = 0.5 * (pc.Q[i0] + pc.Q[i1]);
+    const double half = 0.5 * std::sqrt(best);
+    // the midpoint's entries for the parent's subset; the parent's stay where they are (PVal only
+    // grows within this call, and its storage is reserved before the children are appended)
+    // (stored with the stride of PVal, 3)
+    MidVal.resize(3 * static_cast<size_t>(pc.N));
+    const int* idx = &PIdx[pc.Off];
+    const double* pv = &PVal[3 * static_cast<size_t>(pc.Off)];
+    for (int k = 0; k < pc.N; ++k)
+      MidVal[3 * k] = entry(cands[idx[k]], mid, std::max(pv[3 * k + i0], pv[3 * k + i1]) - half);
+    if (PIdx.capacity() < PIdx.size() + 2 * static_cast<size_t>(pc.N))
+      PIdx.reserve(std::max(2 * PIdx.capacity(), PIdx.size() + 2 * static_cast<size_t>(pc.N)));
+    if (PVal.capacity() < PVal.size() + 6 * static_cast<size_t>(pc.N))
+      PVal.reserve(std::max(2 * PVal.capacity(), PVal.size() + 6 * static_cast<size_t>(pc.N)));
+    idx = &PIdx[pc.Off];
+    pv = &PVal[3 * static_cast<size_t>(pc.Off)];
+    const Vec3 q0[3] = { pc.Q[i0], mid, pc.Q[i2] }, q1[3] = { mid, pc.Q[i1], pc.Q[i2] };
+    const double* s0[3] = { pv + i0, MidVal.data(), pv + i2 };
+    const double* s1[3] = { MidVal.data(), pv + i1, pv + i2 };
+    IPiece ch[2];
+    makePiece(ch[0], q0, s0, idx, pc.N, 3);
+    makePiece(ch[1], q1, s1, idx, pc.N, 3);
+    for (auto& k : ch)
     {
-      IPiece ch;
-      ch.P[0] = k[0];
-      ch.P[1] = k[1];
-      ch.P[2] = k[2];
-      ch.Depth = pc.Depth + 1;
-      eval(ch);
-      lower = std::max(lower, ch.Lower);
-      heap.push_back(ch);
+      k.Depth = pc.Depth + 1;
+      lower = std::max(lower, k.Lower);
+      heap.push_back(k);
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
   if (result > limit)
     return result;
   for (const auto& pc : heap)
+  {
     for (int w : pc.W)
       witnesses.push_back(cands[w].Ref);
+    for (int k = 0; k < pc.FanN; ++k)
+      witnesses.push_back(cands[FanWit[pc.FanOff + k]].Ref);
+  }
   std::sort(witnesses.begin(), witnesses.end());
   witnesses.erase(std::unique(witnesses.begin(), witnesses.end()), witnesses.end());
   return result;
@@ -2199,9 +2412,9 @@ bool Remesher::run()
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
-    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
+    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld\n", RCalls, RSplits, RViol, RExhaust, RFans);
     std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld\n", IQuick, ICalls, ISplits, IEntries, IExact);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (tighter %lld)\n", IQuick, ICalls, ISplits, IEntries, IExact, IFans, IFanWins);
     last = now;
   };
   lap("setup");

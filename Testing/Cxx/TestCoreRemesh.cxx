@@ -5,6 +5,7 @@
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
+#include "ebrGeometry.h"
 #include "ebrMesh.h"
 #include "ebrRemesher.h"
 
@@ -97,10 +98,12 @@ struct Checked
 };
 
 // Runs the core and checks every guarantee independently; returns the result.
-Checked runAndCheck(const Soup& in, double theta, double rel, bool expectAngle, int samples = 6)
+Checked runAndCheck(const Soup& in, double theta, double rel, bool expectAngle, int samples = 6,
+  bool simplify = true)
 {
   ebr::BruteForceQuery q(in.P, in.T);
   ebr::Options opt;
+  opt.initialSimplification = simplify;
   opt.minAngle = theta;
   opt.maxError = rel * diagonal(in.P);
   Checked c{ ebr::remesh(in.P, in.T, q, opt), opt.maxError };
@@ -241,6 +244,155 @@ TEST_CASE(PerfectMeshIsLeftAloneWhateverThePhases)
   opt.minAngle = 30;
   r = ebr::remesh(u.P, u.T, qu, opt);
   CHECK(r.ok && r.stats.simplifyCollapses > 0);
+}
+
+TEST_CASE(WedgeBoundIsAnUpperBound)
+{
+  // Random fans around o (k outer vertices off the plane, some fan triangles missing: open fans
+  // and gaps) and random pieces near o. The wedges of fanWedges() get the fan triangle between
+  // their two rays, or a neighbouring one in a gap, as the remesher does. wedgeBound() must be at
+  // least the distance to the present fan triangles that dense sampling of the piece sees, with
+  // this file's own distance.
+  unsigned s = 12345;
+  auto rnd = [&]() {
+    s = s * 1103515245u + 12345u;
+    return ((s >> 8) & 0xFFFF) / 65535.0;
+  };
+  int accepted = 0, flat = 0, gaps = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    const int k = 2 + trial % 7;
+    const Vec3 o(0.1 * (rnd() - 0.5), 0.1 * (rnd() - 0.5), 0.05 * (rnd() - 0.5));
+    const bool planar = trial % 4 == 0;
+    std::vector<Vec3> w(k);
+    for (int i = 0; i < k; ++i)
+    {
+      const double a = 2 * 3.14159265358979323846 * (i + 0.8 * rnd()) / k;
+      const double r = 0.5 + rnd();
+      w[i] = Vec3(r * std::cos(a), r * std::sin(a), planar ? o[2] : 0.3 * (rnd() - 0.5));
+    }
+    // fan triangle i: (o, w[i], w[i + 1]); some missing, never all
+    std::vector<bool> present(k, true);
+    if (trial % 3 == 1)
+      for (int i = 0; i < k; ++i)
+        present[i] = rnd() < 0.6;
+    present[trial % k] = true;
+    if (k == 2)
+    {
+      present[0] = true; // two points: one triangle
+      present[1] = false;
+    }
+    const Vec3 n(0, 0, 1);
+    Vec3 q[3];
+    for (auto& x : q)
+      x = Vec3(0.8 * (rnd() - 0.5), 0.8 * (rnd() - 0.5), planar ? o[2] : 0.1 * (rnd() - 0.5));
+    Vec3 rays[32];
+    int first[32], second[32], cand[32];
+    const int m = ebr::fanWedges(o, n, w.data(), k, rays, first, second);
+    if (m == 0)
+      continue;
+    ++accepted;
+    bool gap = false;
+    for (int i = 0; i < m; ++i)
+    {
+      cand[i] = -1;
+      for (int t = 0; t < k; ++t)
+        if (present[t] && ((first[i] == t && second[i] == (t + 1) % k) ||
+                            (second[i] == t && first[i] == (t + 1) % k)))
+          cand[i] = t;
+      gap = gap || cand[i] < 0;
+    }
+    gaps += gap;
+    Vec3 rays2[64];
+    int cand2[64];
+    std::copy(rays, rays + m, rays2);
+    std::copy(cand, cand + m, cand2);
+    const int m2 = ebr::fillFanGaps(o, n, rays2, cand2, m);
+    CHECK(m2 >= m);
+    if (m2 == 0)
+      continue;
+    for (int i = 0; i < m2; ++i)
+      CHECK(cand2[i] >= 0);
+    auto triD = [&](int t, const Vec3& x) { return triDist(x, o, w[t], w[(t + 1) % k]); };
+    const double b =
+      ebr::wedgeBound(q, o, n, rays2, m2, [&](int i, const Vec3& x) { return triD(cand2[i], x); }, 1e300);
+    double seen = 0;
+    const int ns = 40;
+    for (int i = 0; i <= ns; ++i)
+      for (int j = 0; i + j <= ns; ++j)
+      {
+        const double u = double(i) / ns, v = double(j) / ns;
+        const Vec3 x = (1 - u - v) * q[0] + u * q[1] + v * q[2];
+        double d = 1e300;
+        for (int t = 0; t < k; ++t)
+          if (present[t])
+            d = std::min(d, triD(t, x));
+        seen = std::max(seen, d);
+      }
+    CHECK_MSG(seen <= b + 1e-12, std::to_string(seen) + " > " + std::to_string(b));
+    if (planar && !gap && k >= 3)
+    {
+      // a flat piece inside a flat convex fan is at distance 0: the bound must see that at once
+      auto inFan = [&](const Vec3& x) {
+        for (int t = 0; t < k; ++t)
+        {
+          const Vec3 &a = o, &b2 = w[t], &c2 = w[(t + 1) % k];
+          const double d0 = (b2 - a).cross(x - a)[2], d1 = (c2 - b2).cross(x - b2)[2],
+                       d2 = (a - c2).cross(x - c2)[2];
+          if (d0 >= 0 && d1 >= 0 && d2 >= 0)
+            return true;
+        }
+        return false;
+      };
+      bool inside = true; // (the piece is in the fan if its corners are and the fan is convex)
+      for (int t = 0; t < k; ++t)
+        inside = inside && (w[t] - w[(t + k - 1) % k]).cross(w[(t + 1) % k] - w[t])[2] > 0 &&
+          (w[t] - o).cross(w[(t + 1) % k] - o)[2] > 0;
+      for (const auto& x : q)
+        inside = inside && inFan(x);
+      if (inside)
+      {
+        ++flat;
+        CHECK_MSG(b < 1e-12, std::to_string(b));
+      }
+    }
+  }
+  CHECK(accepted > 400);
+  CHECK(gaps > 50);
+  CHECK(flat > 5);
+  // no partition: one point, a point on the axis, two points in one direction
+  const Vec3 o(0, 0, 0), n(0, 0, 1);
+  Vec3 rays[32];
+  int first[32], second[32];
+  const Vec3 one[1] = { Vec3(1, 0, 0) };
+  CHECK(ebr::fanWedges(o, n, one, 1, rays, first, second) == 0);
+  const Vec3 onAxis[3] = { Vec3(1, 0, 0), Vec3(0, 0, 2), Vec3(-1, -1, 0) };
+  CHECK(ebr::fanWedges(o, n, onAxis, 3, rays, first, second) == 0);
+  const Vec3 same[3] = { Vec3(1, 0, 0), Vec3(2, 0, 0.5), Vec3(-1, -1, 0) };
+  CHECK(ebr::fanWedges(o, n, same, 3, rays, first, second) == 0);
+  // a wedge of half a turn or more is split in two
+  const Vec3 half[3] = { Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0.01, 0) };
+  CHECK(ebr::fanWedges(o, n, half, 3, rays, first, second) == 4);
+  const Vec3 good[3] = { Vec3(1, 0, 0), Vec3(-1, 1, 0), Vec3(-1, -1, 0) };
+  CHECK(ebr::fanWedges(o, n, good, 3, rays, first, second) == 3);
+}
+
+TEST_CASE(TinyBoundOnFlatFacesIsCertifiedWithoutRefiningToIt)
+{
+  // A flat 4 x 4 grid with two interior vertices pulled towards their neighbours (slivers of a few
+  // degrees), a bound of 1e-9 of the diagonal and no simplification (which would leave the square's
+  // two triangles). Every new vertex stays in the plane, but a remesh vertex inside an input face
+  // (or an input vertex inside a remesh face) used to be certifiable only by refining to pieces of
+  // the size of delta (about 60 bisection levels, beyond the depth limit), so no relocation could
+  // be certified and the angle pass split up to the vertex cap (2155 faces, 6 degrees). The wedge
+  // bounds around vertices certify such faces at once.
+  Soup s = grid(4, 4);
+  s.P[6] = Vec3(1.93, 1.04, 0);
+  s.P[18] = Vec3(3.05, 2.96, 0);
+  CHECK(minAngleOf(s.P, s.T) < 5);
+  auto c = runAndCheck(s, 35, 1e-9, true, 8, false);
+  CHECK(c.R.ok);
+  CHECK_MSG(c.R.triangles.size() < 100, std::to_string(c.R.triangles.size()) + " faces");
 }
 
 TEST_CASE(InvalidOptionsAndEmptyInput)
