@@ -399,29 +399,45 @@ inline int fanWedges(
     return 0;
   e1.normalize();
   const Vec3 e2 = nn.cross(e1);
-  double ang[MaxIn];
+  // sorted by a pseudo-angle in [0, 4), monotonic in the angle (no trigonometry)
+  double ang[MaxIn], px[MaxIn], py[MaxIn];
   int order[MaxIn];
   for (int i = 0; i < k; ++i)
   {
-    ang[i] = std::atan2((w[i] - o).dot(e2), (w[i] - o).dot(e1));
+    const double x = (w[i] - o).dot(e1), y = (w[i] - o).dot(e2), l = std::abs(x) + std::abs(y);
+    if (!(l > 0))
+      return 0; // on the axis
+    px[i] = x / l;
+    py[i] = y / l;
+    ang[i] = y >= 0 ? 1 - px[i] : 3 + px[i];
     order[i] = i;
   }
-  std::sort(order, order + k, [&](int x, int y) { return ang[x] < ang[y]; });
+  std::sort(order, order + k, [&](int a, int b) { return ang[a] < ang[b]; });
   int m = 0;
   for (int i = 0; i < k; ++i)
   {
     const int a = order[i], b = order[(i + 1) % k];
-    double span = ang[b] - ang[a];
-    if (i == k - 1)
-      span += 2 * Pi;
     rays[m] = w[a];
     first[m] = a;
     second[m++] = b;
-    if (span >= Pi - 1e-9)
+    // a gap of half a turn or more: a ray in its middle
+    const double turn = px[a] * py[b] - py[a] * px[b]; // sin of the gap, up to a positive factor
+    if (!(turn > 1e-9))
     {
-      // a ray in the middle of the gap
-      const double mid = ang[a] + 0.5 * span;
-      rays[m] = o + std::cos(mid) * e1 + std::sin(mid) * e2;
+      const double ux = px[a] / std::hypot(px[a], py[a]), uy = py[a] / std::hypot(px[a], py[a]);
+      const double vx = px[b] / std::hypot(px[b], py[b]), vy = py[b] / std::hypot(px[b], py[b]);
+      double mx = ux + vx, my = uy + vy;
+      if (turn < -1e-9 && mx * mx + my * my > 1e-12)
+      {
+        mx = -mx; // more than half a turn: the middle is opposite the two rays' mean
+        my = -my;
+      }
+      else
+      {
+        mx = -uy; // half a turn (or the same direction: then rejected below): a quarter turn on
+        my = ux;
+      }
+      rays[m] = o + mx * e1 + my * e2;
       first[m] = a;
       second[m++] = b;
     }

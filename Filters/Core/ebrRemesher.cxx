@@ -377,7 +377,7 @@ private:
   int MaxV = 0;
   bool Aborted = false;
   double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0;
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0, RFanWins = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -403,7 +403,7 @@ private:
   int TestStampNow = 0;
 
   // scratch
-  mutable std::vector<int> TmpFaces, TmpOut;
+  mutable std::vector<int> TmpFaces, TmpOut, NearIds;
 };
 
 // ================================================================================================
@@ -652,6 +652,25 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
   if (r.D > Delta && exactIfFar)
   {
     // would be a rejection: let the exact query decide whether a closer face was missed
+    if (Q.trianglesNear(x, Delta, NearIds))
+    {
+      // (the locator's candidates, measured with the kernel every other distance here uses)
+      for (int g : NearIds)
+        if (g >= 0 && g < static_cast<int>(InTri.size()))
+        {
+          const double reach = std::min(r.D, Delta) + InRadius[g];
+          if ((x - InCenter[g]).squaredNorm() > reach * reach)
+            continue; // (its bounding sphere is farther than the best so far)
+          int ft;
+          const double d = eval(g, ft);
+          if (d < r.D)
+          {
+            r.D = d;
+            r.F = g;
+          }
+        }
+      return r;
+    }
     int f;
     double d2;
     if (Q.closestWithin(x, Delta, f, d2) && f != Invalid && std::sqrt(d2) < r.D)
@@ -800,6 +819,8 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
       const double b = fanBound(
         q, InP[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
         used, nused);
+      if (b <= limit)
+        ++RFanWins;
       upper = std::min(upper, b);
     }
   }
@@ -1124,9 +1145,10 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         const double bnd = fanBound(
           q, v, faceNormal3, fan, nt, [&](int id, const Vec3& x) { return cands[id].distance(x); },
           limit, used, nused);
+        if (bnd <= limit)
+          ++IFanWins;
         if (bnd < pc.Upper)
         {
-          ++IFanWins;
           pc.Upper = bnd;
           pc.W[0] = pc.W[1] = pc.W[2] = used[0];
           pc.FanOff = static_cast<int>(FanWit.size());
@@ -2412,9 +2434,9 @@ bool Remesher::run()
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
-    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld\n", RCalls, RSplits, RViol, RExhaust, RFans);
+    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld)\n", RCalls, RSplits, RViol, RExhaust, RFans, RFanWins);
     std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (tighter %lld)\n", IQuick, ICalls, ISplits, IEntries, IExact, IFans, IFanWins);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", IQuick, ICalls, ISplits, IEntries, IExact, IFans, IFanWins);
     last = now;
   };
   lap("setup");

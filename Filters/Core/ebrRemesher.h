@@ -67,6 +67,16 @@ public:
     closest(p, triangle, dist2);
     return triangle >= 0 && dist2 <= radius * radius;
   }
+  /// Optional: fills `ids` with every triangle that may lie within `radius` of p (a superset of
+  /// those that do; the core measures them with its own kernel) and returns true. The default
+  /// returns false, and closestWithin() is used instead.
+  virtual bool trianglesNear(const Vec3& p, double radius, std::vector<int>& ids) const
+  {
+    (void)p;
+    (void)radius;
+    ids.clear();
+    return false;
+  }
 };
 
 /// Reference implementation by brute force, for tests and tiny inputs.
