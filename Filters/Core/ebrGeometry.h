@@ -344,6 +344,8 @@ inline double wedgeBound(const Vec3 q[3], const Vec3& o, const Vec3& n, const Ve
   double stop, bool* meets = nullptr)
 {
   double b = 0;
+  if (meets)
+    std::fill(meets, meets + k, false); // (a wedge not reached after an early stop: not known)
   for (int s = 0; s < k && b <= stop; ++s)
   {
     // q clipped by side(w[s]) >= 0 and side(w[s + 1]) <= 0, side(u)(x) = ((u - o) x (x - o)) . n

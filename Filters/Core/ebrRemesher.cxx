@@ -177,6 +177,8 @@ double fanBound(const Vec3 q[3], const Vec3& v, const Vec3& n, const FanTri* tri
   bool meets[4 * MaxFan];
   const double b = wedgeBound(
     q, v, n, rays, nb, [&](int s, const Vec3& x) { return dist(cand[s], x); }, stop, meets);
+  if (!(b <= stop))
+    return b; // (stopped early: not a bound to keep, and its wedges are not all known)
   for (int s = 0; s < nb; ++s)
     if (meets[s] && std::find(used, used + nused, cand[s]) == used + nused)
       used[nused++] = cand[s];
@@ -819,9 +821,11 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
       const double b = fanBound(
         q, InP[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
         used, nused);
-      if (b <= limit)
-        ++RFanWins;
-      upper = std::min(upper, b);
+      if (nused > 0)
+      {
+        RFanWins += b <= limit;
+        upper = std::min(upper, b);
+      }
     }
   }
   pc.Upper = upper;
@@ -1145,9 +1149,8 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         const double bnd = fanBound(
           q, v, faceNormal3, fan, nt, [&](int id, const Vec3& x) { return cands[id].distance(x); },
           limit, used, nused);
-        if (bnd <= limit)
-          ++IFanWins;
-        if (bnd < pc.Upper)
+        IFanWins += nused > 0 && bnd <= limit;
+        if (nused > 0 && bnd < pc.Upper)
         {
           pc.Upper = bnd;
           pc.W[0] = pc.W[1] = pc.W[2] = used[0];
@@ -2250,6 +2253,30 @@ void Remesher::anglePass()
           done = true;
           break;
         }
+    }
+    // A boundary corner whose faces together span less than theta (a sharp corner of the input's
+    // boundary, which the bound keeps in place): no face there can reach theta, and splits would
+    // only add faces with smaller angles at it (seen on single input triangles with a needle corner,
+    // split up to the vertex cap). Collapses and relocations above may still move it.
+    if (!done)
+    {
+      const int apex = M.to(M.next(hmin));
+      if (M.isBoundaryVertex(apex) && M.nextCopy(apex) == apex) // (not a seam: only one side here)
+      {
+        M.vertexFaces(apex, before);
+        double total = 0;
+        for (int g : before)
+        {
+          const auto gv = M.faceVertices(g);
+          const int k = gv[0] == apex ? 0 : gv[1] == apex ? 1 : 2;
+          total += angleAt(M.position(gv[k]), M.position(gv[(k + 1) % 3]), M.position(gv[(k + 2) % 3]));
+        }
+        if (total < Theta)
+        {
+          ++S.failedFaces;
+          continue;
+        }
+      }
     }
     if (!done)
     {

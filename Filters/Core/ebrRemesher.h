@@ -27,7 +27,10 @@
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
  * way (remesh face against input faces near it, input face against remesh faces near it), refined by
  * longest-edge bisection where the bound is too loose, and combined with the Lipschitz bound
- * d(x) <= d(p_i) + longest_edge / sqrt(3). An operator is applied only if every triangle it creates
+ * d(x) <= d(p_i) + longest_edge / sqrt(3). A piece that straddles the common edge of two faces is cut
+ * by a plane through that edge, and a piece that holds a vertex of the other surface by the planes
+ * through the vertex's axis and its fan edges; each convex part is bounded by its own face as above,
+ * so flat regions certify without refining to the size of delta. An operator is applied only if every triangle it creates
  * and every input triangle whose certificate it invalidates is certified within delta. Certificates of
  * input faces remember their "witness" remesh faces; an operator re-examines exactly the input faces
  * whose witnesses it removes or changes (the local update of the paper). Rejection is always safe, so

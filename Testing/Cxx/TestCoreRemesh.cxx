@@ -136,7 +136,8 @@ Checked runAndCheck(const Soup& in, double theta, double rel, bool expectAngle, 
   CHECK_MSG(d2 <= c.delta * (1 + 1e-9), std::to_string(d2 / c.delta));
   // the certified value is an upper bound of what sampling sees, and within the bound
   CHECK(r.stats.maxError <= c.delta * (1 + 1e-12));
-  CHECK(r.stats.maxError >= std::max(d1, d2) * (1 - 1e-9));
+  // (less the rounding of this file's own distance, at the scale of the mesh)
+  CHECK(r.stats.maxError >= std::max(d1, d2) * (1 - 1e-9) - 1e-14 * diagonal(in.P));
   // per-face arrays
   CHECK(r.faceMinAngle.size() == r.triangles.size() && r.faceError.size() == r.triangles.size());
   for (double e : r.faceError)
@@ -393,6 +394,25 @@ TEST_CASE(TinyBoundOnFlatFacesIsCertifiedWithoutRefiningToIt)
   auto c = runAndCheck(s, 35, 1e-9, true, 8, false);
   CHECK(c.R.ok);
   CHECK_MSG(c.R.triangles.size() < 100, std::to_string(c.R.triangles.size()) + " faces");
+}
+
+TEST_CASE(SharpBoundaryCornerIsNotSplitForNothing)
+{
+  // One triangle with a 5-degree corner: that corner is on the boundary and stays (within the bound),
+  // so no face there can reach theta. Splitting towards it only adds faces with smaller angles (the
+  // fuzzer found 1 -> 825 faces at the same minimum angle); the filter must leave it and say so.
+  Soup s;
+  const double a = 5.0 * 3.14159265358979323846 / 180.0;
+  s.P = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(std::cos(a), std::sin(a), 0) };
+  s.T = { { 0, 1, 2 } };
+  for (double rel : { 1e-3, 1e-9 })
+  {
+    auto c = runAndCheck(s, 30, rel, false, 8);
+    CHECK(c.R.ok);
+    CHECK(!c.R.stats.reachedMinAngle);
+    CHECK_MSG(c.R.triangles.size() <= 4, std::to_string(c.R.triangles.size()) + " faces");
+    CHECK(std::abs(c.R.stats.outputMinAngle - 5.0) < 1e-6);
+  }
 }
 
 TEST_CASE(InvalidOptionsAndEmptyInput)
