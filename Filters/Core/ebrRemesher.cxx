@@ -2003,6 +2003,23 @@ bool Remesher::splitLongestSide(int f, double alpha)
   // moving the new vertex afterwards is an ordinary, certified relocation.
   const int a = M.from(h), b = M.to(h);
   const Vec3 mid = 0.5 * (M.position(a) + M.position(b));
+  {
+    // That holds for the midpoint as computed only where its rounding is negligible: far from the
+    // origin (coordinates 2^48 times the surface's size, found by the fuzzer) the rounded midpoint
+    // moved the surface by a good part of delta and made crossings. The sum's rounding error, exact
+    // by TwoSum, bounds how far the computed midpoint is from the true one.
+    double dev = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = M.position(a)[k], y = M.position(b)[k], sum = x + y, yy = sum - x;
+      dev = std::max(dev, 0.5 * std::abs((x - (sum - yy)) + (y - yy)));
+    }
+    if (dev > 1e-6 * Delta)
+    {
+      S.hitPrecisionLimit = true;
+      return false;
+    }
+  }
   const int fh = M.face(2 * e), fo = M.face(2 * e + 1);
   // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.
   if (fh != Invalid && fo != Invalid && M.to(M.next(2 * e)) == M.to(M.next(2 * e + 1)))
@@ -2527,6 +2544,10 @@ bool Remesher::run()
     Res.warnings.push_back("some faces were left after 16 treatments that other operators undid");
   if (S.hitRefinementDepth)
     Res.warnings.push_back("some splits were refused: local refinement reached its depth limit");
+  if (S.hitPrecisionLimit)
+    Res.warnings.push_back("some splits were refused: the coordinates are too far from the origin "
+                           "for the error bound (their rounding is not negligible); translate the "
+                           "surface towards the origin");
   if (!S.reachedMinAngle && !Aborted)
   {
     std::ostringstream w;

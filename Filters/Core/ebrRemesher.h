@@ -138,6 +138,7 @@ struct Stats
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
   bool hitRefinementDepth = false; ///< a split was refused: too many generations of splits at one place (6, up to 14 after escalation)
+  bool hitPrecisionLimit = false;  ///< a split was refused: its midpoint rounds by more than 1e-6 delta (coordinates far from the origin)
   bool hitTreatmentCap = false;    ///< a face was left after 16 treatments that did not last
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
