@@ -43,4 +43,4 @@ fi
 for f in "$build"/artifacts/slow-unit-*; do
   [ -e "$f" ] && echo "run-fuzz: slow input (not a failure): $f"
 done
-echo "run-fuzz: no crash in $seconds s (corpus: $(ls "$build/corpus" | wc -l) new inputs in $build/corpus)"
+echo "run-fuzz: no crash in $seconds s (corpus: $(find "$build/corpus" -type f | wc -l) inputs in $build/corpus)"
