@@ -101,28 +101,20 @@ struct Cand
   int Ref; // >= 0 existing face id, < 0 -(k+1) index into Proposal::Tris
   Vec3 Center = Vec3::Zero();
   double Radius = 0; // bounding sphere, to skip candidates that cannot be within the bound
+  PreparedTriangle T; // for the many distance evaluations of one certificate
   Cand(const Vec3& a, const Vec3& b, const Vec3& c, int ref)
     : A(a)
     , B(b)
     , C(c)
     , Ref(ref)
+    , T(a, b, c)
   {
     Center = (a + b + c) / 3.0;
     Radius = std::sqrt(std::max(
       { (a - Center).squaredNorm(), (b - Center).squaredNorm(), (c - Center).squaredNorm() }));
   }
+  double distance(const Vec3& x) const { return std::sqrt(T.closest(x)); }
 };
-
-// Keeps the candidates that can come within `reach` of some point of the sphere (center, radius):
-// the others can never be the closest within the bound, so dropping them changes no certificate.
-void pruneCandidates(const std::vector<Cand>& all, const Vec3& center, double radius, double reach,
-  std::vector<Cand>& out)
-{
-  out.clear();
-  for (const auto& c : all)
-    if ((c.Center - center).norm() <= radius + c.Radius + reach)
-      out.push_back(c);
-}
 
 struct Certificate
 {
@@ -162,6 +154,13 @@ public:
   }
 
   bool run();
+  bool anyFaceBelowTheta() const
+  {
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f) && faceMinAngle(f) < Theta)
+        return true;
+    return false;
+  }
 
 private:
   // ---- phases
@@ -195,6 +194,7 @@ private:
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v) const; ///< smallest angle of the faces around v
   bool certify(const Proposal& p, Certificate& c);
+  bool certifyInputFaces(const Proposal& p, Certificate& c);
   void addFacesAround(int v, int stamp, std::vector<Cand>& out);
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
@@ -234,15 +234,18 @@ private:
     double Lower, Upper;
   };
   void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
-  mutable std::vector<RPiece> RHeap;
+  mutable std::vector<RPiece> RPool;
+  mutable std::vector<std::pair<double, int>> RHeap;
   std::vector<IPiece> IHeap;
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-    std::vector<int>& witnesses);
-  double inputDistanceTo(const Vec3& x, int tri) const
-  {
-    const auto& t = InT[tri];
-    return distanceToTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]]);
-  }
+    std::vector<int>& witnesses, bool sharedRows = false);
+  // Distance rows of input vertices against the candidate list of one certify() call
+  // (boundInputTriangle with sharedRows): valid while VRowStamp[v] == VRowNow.
+  std::vector<int> VRowStamp, VRowOffset;
+  std::vector<double> VRowData;
+  int VRowNow = 0, VRowBase = -1;
+  double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
+  std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   Vec3 projectToInput(const Vec3& x, int hint) const;
 
   // ---- queues
@@ -288,7 +291,10 @@ private:
   std::vector<double> SplitFloor;
   std::vector<int> SplitCause;
   std::vector<int> Generation; // 0 for input vertices, 1 + the older parent's for split vertices
-  static constexpr int MaxGeneration = 6;
+  // Split depth allowed now: 6 generations, raised by 4 for each escalation round (run()).
+  int MaxGeneration = 6;
+  int RoundMaxV = std::numeric_limits<int>::max(); // vertex budget of an escalation round
+  static constexpr int EscalationRounds = 2;
   bool protectedBySplit(int v) const
   {
     if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
@@ -299,7 +305,8 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0;
+  double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -314,6 +321,9 @@ private:
   std::vector<std::vector<uint64_t>> GridKeys; // per face, the cells it is in
   void gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
   void gridInsert(int f);
+  void gridRebuild();
+  double GridExtent = 1;
+  int GridFaces = 0;
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
@@ -403,6 +413,9 @@ bool Remesher::setUp()
       for (int v : InT[f])
         InVF[fill[v]++] = f;
   }
+  InTri.resize(nt);
+  for (int f = 0; f < nt; ++f)
+    InTri[f] = PreparedTriangle(InP[InT[f][0]], InP[InT[f][1]], InP[InT[f][2]]);
   InCenter.resize(nt);
   InRadius.resize(nt);
   for (int f = 0; f < nt; ++f)
@@ -420,15 +433,9 @@ bool Remesher::setUp()
         lo = lo.cwiseMin(InP[v]);
         hi = hi.cwiseMax(InP[v]);
       }
-    // Cells of at least a quarter of the input faces' mean bounding-sphere diameter: on coarse inputs
-    // cells of extent / 64 made every face span thousands of cells (a face of an icosahedron about
-    // 15000, of a tetrahedron the whole grid), and inserting and testing them dominated the run. The
-    // grid only proposes candidates, so its cell size changes no result. Fine inputs keep extent / 64.
-    double meanDiameter = 0;
-    for (double r : InRadius)
-      meanDiameter += 2 * r / nt;
+    // (the crossing grid's cell follows the remesh's mean edge length: gridRebuild())
     GridO = lo;
-    GridH = std::max({ (hi - lo).maxCoeff() / 64.0, meanDiameter / 4, 1e-300 });
+    GridExtent = (hi - lo).maxCoeff();
   }
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
@@ -450,8 +457,7 @@ bool Remesher::setUp()
   InStamp.assign(nt, 0);
   FaceStamp.assign(M.faceCapacity(), 0);
   GridKeys.assign(M.faceCapacity(), {});
-  for (int f = 0; f < M.faceCapacity(); ++f)
-    gridInsert(f);
+  gridRebuild();
   double mn = 180;
   for (int f = 0; f < M.faceCapacity(); ++f)
     mn = std::min(mn, faceMinAngle(f));
@@ -524,9 +530,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
   r.D = Inf;
   int feat = Inside;
   auto eval = [&](int g, int& ft) {
-    const auto& t = InT[g];
-    Vec3 q;
-    return std::sqrt(closestOnTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]], q, &ft));
+    return std::sqrt(InTri[g].closest(x, nullptr, &ft));
   };
   for (int h : { hint, hint2, hint3 })
     if (h != Invalid && h != r.F)
@@ -638,6 +642,16 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
   for (int j = 0; j < 3; ++j)
     add(pc.I[j].F);
 
+  // distances of the corners to the candidates, computed once each when first needed
+  double dist[3][3];
+  for (int i = 0; i < nc; ++i)
+    for (int j = 0; j < 3; ++j)
+      dist[i][j] = pc.I[j].F == cand[i] ? pc.I[j].D : -1.0;
+  auto get = [&](int i, int j) {
+    if (dist[i][j] < 0)
+      dist[i][j] = inputDistanceTo(q[j], cand[i]);
+    return dist[i][j];
+  };
   for (int i = 0; i < nc; ++i)
   {
     // a triangle can bound the piece only if every corner can be within `upper` of it
@@ -648,10 +662,41 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
       continue;
     double m = 0;
     for (int j = 0; j < 3 && m < upper; ++j)
-      m = (pc.I[j].F == cand[i]) ? std::max(m, pc.I[j].D) : std::max(m, inputDistanceTo(q[j], cand[i]));
+      m = std::max(m, get(i, j));
     upper = std::min(upper, m);
     if (upper <= limit && upper <= enough)
       break;
+  }
+  // Two adjacent input faces sharing the piece (it straddles their edge): a cut along their hinge
+  // bounds the piece with each face on its side. Only tried where it can decide the certificate.
+  if (upper > limit && nc >= 2 && pc.Lower <= limit)
+  {
+    for (int i = 0; i < nc && upper > limit; ++i)
+      for (int k = i + 1; k < nc && upper > limit; ++k)
+      {
+        const int f1 = cand[i], f2 = cand[k];
+        int edge = -1;
+        for (int e = 0; e < 3; ++e)
+          if (InAdj[f1][e] == f2)
+            edge = e;
+        if (edge < 0)
+          continue;
+        const auto& t1 = InT[f1];
+        const Vec3 &e0 = InP[t1[edge]], &e1 = InP[t1[(edge + 1) % 3]], &p1 = InP[t1[(edge + 2) % 3]];
+        const auto& t2 = InT[f2];
+        int opp = 0;
+        while (opp < 2 && (t2[opp] == t1[edge] || t2[opp] == t1[(edge + 1) % 3]))
+          ++opp;
+        Vec3 normal;
+        if (!hingePlane(e0, e1, p1, InP[t2[opp]], normal))
+          continue;
+        const double r1[3] = { get(i, 0), get(i, 1), get(i, 2) };
+        const double r2[3] = { get(k, 0), get(k, 1), get(k, 2) };
+        const double b = cutBound(
+          q, r1, r2, e0, normal, [&](const Vec3& x) { return inputDistanceTo(x, f1); },
+          [&](const Vec3& x) { return inputDistanceTo(x, f2); }, limit);
+        upper = std::min(upper, b);
+      }
   }
   pc.Upper = upper;
 }
@@ -659,10 +704,16 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
 double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
   const VInfo& ib, const VInfo& ic, double limit, double tol) const
 {
+  // best first: a heap of (upper bound, piece index into the pool)
+  auto& pool = RPool;
   auto& heap = RHeap;
+  pool.clear();
   heap.clear();
-  auto less = [](const RPiece& x, const RPiece& y) { return x.Upper < y.Upper; };
-  RPiece root;
+  auto less = [](const std::pair<double, int>& x, const std::pair<double, int>& y) {
+    return x.first < y.first;
+  };
+  pool.emplace_back();
+  RPiece& root = pool.back();
   root.Q[0] = a;
   root.Q[1] = b;
   root.Q[2] = c;
@@ -674,11 +725,11 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
   ++RCalls;
 
   double lower = root.Lower;
-  heap.push_back(root);
+  heap.emplace_back(root.Upper, 0);
   int budget = PieceBudget;
   while (true)
   {
-    const RPiece& top = heap.front();
+    const RPiece& top = pool[heap.front().second];
     if (lower > limit)
     {
       ++RViol;
@@ -692,7 +743,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
       return top.Upper;
     }
     std::pop_heap(heap.begin(), heap.end(), less);
-    RPiece pc = heap.back();
+    const RPiece pc = pool[heap.back().second];
     heap.pop_back();
     budget -= 1;
     RSplits += 1;
@@ -711,25 +762,20 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
     const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F);
-    RPiece ch[2];
-    ch[0].Q[0] = pc.Q[i0];
-    ch[0].I[0] = pc.I[i0];
-    ch[0].Q[1] = m;
-    ch[0].I[1] = im;
-    ch[0].Q[2] = pc.Q[i2];
-    ch[0].I[2] = pc.I[i2];
-    ch[1].Q[0] = m;
-    ch[1].I[0] = im;
-    ch[1].Q[1] = pc.Q[i1];
-    ch[1].I[1] = pc.I[i1];
-    ch[1].Q[2] = pc.Q[i2];
-    ch[1].I[2] = pc.I[i2];
-    for (auto& c : ch)
+    for (int k = 0; k < 2; ++k)
     {
-      c.Depth = pc.Depth + 1;
-      evalRemeshPiece(c, limit, tol);
-      lower = std::max(lower, c.Lower);
-      heap.push_back(c);
+      pool.emplace_back();
+      RPiece& ch = pool.back();
+      const int corner[3] = { k == 0 ? i0 : -1, k == 0 ? -1 : i1, i2 };
+      for (int j = 0; j < 3; ++j)
+      {
+        ch.Q[j] = corner[j] < 0 ? m : pc.Q[corner[j]];
+        ch.I[j] = corner[j] < 0 ? im : pc.I[corner[j]];
+      }
+      ch.Depth = pc.Depth + 1;
+      evalRemeshPiece(ch, limit, tol);
+      lower = std::max(lower, ch.Lower);
+      heap.emplace_back(ch.Upper, static_cast<int>(pool.size()) - 1);
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
@@ -738,8 +784,8 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
 // triangles (a subset of the remesh: distances to it can only be larger, the safe side), best first
 // as above. The witnesses are the candidates the final frontier's bounds rest on.
-double Remesher::boundInputTriangle(
-  int t, const std::vector<Cand>& cands, double limit, double tol, std::vector<int>& witnesses)
+double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
+  std::vector<int>& witnesses, bool sharedRows)
 {
   const int nc = static_cast<int>(cands.size());
   witnesses.clear();
@@ -748,13 +794,30 @@ double Remesher::boundInputTriangle(
   // Rows: for each point, its position (3 doubles) then its distance to every candidate
   const int stride = 3 + nc;
   Rows.clear();
-  auto addRow = [&](const Vec3& x) {
+  // A row entry only has to be exact where it can decide something: at or below `limit`. Above it,
+  // any value in (limit, true distance] leads to the same decisions (a piece is certified only by
+  // entries <= limit, and a lower bound above the limit is still a proof of violation). So where a
+  // cheap lower bound of the distance already exceeds the limit, that bound is stored instead:
+  // the bounding sphere at the root, and at a midpoint the parent corners' entries minus the
+  // distance to them (the distance to a triangle is 1-Lipschitz).
+  auto addRow = [&](const Vec3& x, int ra, int rb, double half) {
     int id = static_cast<int>(Rows.size() / stride);
     Rows.push_back(x[0]);
     Rows.push_back(x[1]);
     Rows.push_back(x[2]);
-    for (const auto& c : cands)
-      Rows.push_back(distanceToTriangle(x, c.A, c.B, c.C));
+    for (int i = 0; i < nc; ++i)
+    {
+      const auto& c = cands[i];
+      double lb;
+      if (ra >= 0)
+        lb = std::max(Rows[ra * stride + 3 + i], Rows[rb * stride + 3 + i]) - half;
+      else
+        lb = (x - c.Center).norm() - c.Radius;
+      ++IEntries;
+      if (!(lb > limit))
+        ++IExact;
+      Rows.push_back(lb > limit ? lb : c.distance(x));
+    }
     return id;
   };
   auto rowPos = [&](int r) { return Vec3(Rows[r * stride], Rows[r * stride + 1], Rows[r * stride + 2]); };
@@ -785,7 +848,8 @@ double Remesher::boundInputTriangle(
         convArg = i;
       }
     }
-    const double lip = lower + coverRadius(rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]));
+    const Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
+    const double lip = lower + coverRadius(q[0], q[1], q[2]);
     pc.Lower = lower;
     if (conv <= lip)
     {
@@ -799,17 +863,95 @@ double Remesher::boundInputTriangle(
       pc.W[1] = arg[1];
       pc.W[2] = arg[2];
     }
+    // The piece straddles the common edge of two candidates (the closest ones of its corners): a cut
+    // along their hinge, each candidate on its side. Only tried where it can decide the certificate.
+    if (pc.Upper > limit && lower <= limit)
+      for (int a = 0; a < 3 && pc.Upper > limit; ++a)
+        for (int b = a + 1; b < 3 && pc.Upper > limit; ++b)
+        {
+          const int i1 = arg[a], i2 = arg[b];
+          if (i1 == i2 || (b == 2 && arg[1] == i2 && a == 0 && arg[0] == arg[1]))
+            continue;
+          const Cand &c1 = cands[i1], &c2 = cands[i2];
+          const Vec3* v1[3] = { &c1.A, &c1.B, &c1.C };
+          const Vec3* v2[3] = { &c2.A, &c2.B, &c2.C };
+          int shared = 0, s1[2] = { 0, 0 }, own1 = 3, own2 = 3;
+          bool in2[3] = { false, false, false };
+          for (int x = 0; x < 3; ++x)
+          {
+            bool found = false;
+            for (int y = 0; y < 3; ++y)
+              if (*v1[x] == *v2[y])
+              {
+                found = true;
+                in2[y] = true;
+              }
+            if (found && shared < 2)
+              s1[shared++] = x;
+            else if (!found)
+              own1 = x;
+          }
+          for (int y = 0; y < 3; ++y)
+            if (!in2[y])
+              own2 = y;
+          Vec3 normal;
+          if (shared != 2 || own1 == 3 || own2 == 3 ||
+            !hingePlane(*v1[s1[0]], *v1[s1[1]], *v1[own1], *v2[own2], normal))
+            continue;
+          const double r1[3] = { r[0][i1], r[1][i1], r[2][i1] }, r2[3] = { r[0][i2], r[1][i2], r[2][i2] };
+          const double bnd = cutBound(
+            q, r1, r2, *v1[s1[0]], normal,
+            [&](const Vec3& x) { return c1.distance(x); },
+            [&](const Vec3& x) { return c2.distance(x); }, limit);
+          if (bnd < pc.Upper)
+          {
+            pc.Upper = bnd;
+            pc.W[0] = pc.W[2] = i1;
+            pc.W[1] = i2;
+          }
+        }
   };
   auto less = [](const IPiece& x, const IPiece& y) { return x.Upper < y.Upper; };
   auto& heap = IHeap;
   heap.clear();
   const auto& T = InT[t];
   IPiece root;
-  root.P[0] = addRow(InP[T[0]]);
-  root.P[1] = addRow(InP[T[1]]);
-  root.P[2] = addRow(InP[T[2]]);
+  for (int j = 0; j < 3; ++j)
+  {
+    const int v = T[j];
+    if (!sharedRows)
+    {
+      root.P[j] = addRow(InP[v], -1, -1, 0);
+      continue;
+    }
+    if (VRowStamp.size() != InP.size())
+    {
+      VRowStamp.assign(InP.size(), 0);
+      VRowOffset.assign(InP.size(), 0);
+    }
+    if (VRowStamp[v] != VRowNow)
+    {
+      // first use of this corner in this certify() call: compute its row and keep it
+      if (VRowBase != VRowNow)
+      {
+        VRowBase = VRowNow;
+        VRowData.clear();
+      }
+      root.P[j] = addRow(InP[v], -1, -1, 0);
+      VRowOffset[v] = static_cast<int>(VRowData.size());
+      VRowData.insert(
+        VRowData.end(), Rows.begin() + root.P[j] * stride, Rows.begin() + (root.P[j] + 1) * stride);
+      VRowStamp[v] = VRowNow;
+    }
+    else
+    {
+      root.P[j] = static_cast<int>(Rows.size() / stride);
+      Rows.insert(Rows.end(), VRowData.begin() + VRowOffset[v], VRowData.begin() + VRowOffset[v] + stride);
+    }
+  }
   root.Depth = 0;
   eval(root);
+  ++ICalls;
   double lower = root.Lower;
   heap.push_back(root);
   int budget = PieceBudget;
@@ -829,6 +971,7 @@ double Remesher::boundInputTriangle(
     IPiece pc = heap.back();
     heap.pop_back();
     budget -= 1;
+    ++ISplits;
     int e = 0;
     double best = -1;
     Vec3 q[3] = { rowPos(pc.P[0]), rowPos(pc.P[1]), rowPos(pc.P[2]) };
@@ -842,7 +985,7 @@ double Remesher::boundInputTriangle(
       }
     }
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
-    const int m = addRow(0.5 * (q[i0] + q[i1]));
+    const int m = addRow(0.5 * (q[i0] + q[i1]), pc.P[i0], pc.P[i1], 0.5 * std::sqrt(best));
     const int kids[2][3] = { { pc.P[i0], m, pc.P[i2] }, { m, pc.P[i1], pc.P[i2] } };
     for (const auto& k : kids)
     {
@@ -883,6 +1026,34 @@ void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vecto
         keys.push_back((static_cast<uint64_t>(static_cast<uint32_t>(x) & 0x1fffff) << 42) |
           (static_cast<uint64_t>(static_cast<uint32_t>(y) & 0x1fffff) << 21) |
           static_cast<uint64_t>(static_cast<uint32_t>(z) & 0x1fffff));
+}
+
+// The crossing grid's cell is about two mean edge lengths of the current remesh: the simplification
+// coarsens the remesh tens of times, and a fixed cell is too fine at its end or too coarse at its
+// start. Rebuilt when the face count has halved or doubled; the grid's answers do not depend on it.
+void Remesher::gridRebuild()
+{
+  double sum = 0;
+  long long n = 0;
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    if (!M.isDeletedFace(f))
+    {
+      auto fv = M.faceVertices(f);
+      for (int k = 0; k < 3; ++k)
+        sum += (M.position(fv[(k + 1) % 3]) - M.position(fv[k])).norm();
+      n += 3;
+    }
+  const double mean = n > 0 ? sum / static_cast<double>(n) : GridExtent;
+  GridH = std::max({ 2.0 * mean, GridExtent / 8192.0, 1e-300 });
+  Grid.clear();
+  GridKeys.resize(M.faceCapacity());
+  for (int f = 0; f < M.faceCapacity(); ++f)
+  {
+    GridKeys[f].clear();
+    if (!M.isDeletedFace(f))
+      gridInsert(f);
+  }
+  GridFaces = M.numFaces();
 }
 
 void Remesher::gridInsert(int f)
@@ -997,6 +1168,16 @@ void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out)
 bool Remesher::certify(const Proposal& p, Certificate& c)
 {
   ++CertifyCalls;
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  auto lap = [&](int k) {
+    if (Trace > 0)
+    {
+      auto t1 = Clock::now();
+      PhaseSec[k] += std::chrono::duration<double>(t1 - t0).count();
+      t0 = t1;
+    }
+  };
   c.TriBound.assign(p.Tris.size(), 0.0);
   c.Affected.clear();
   c.AffectedBound.clear();
@@ -1007,14 +1188,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     if (c.MovedInfo.D > Delta)
     {
       ++FailVertex;
+      lap(0);
       return false;
     }
   }
-  if (crossesOtherFaces(p))
-  {
-    ++FailCrossing;
-    return false;
-  }
+  lap(0);
   auto info = [&](int v) -> const VInfo& {
     if (v == p.Moved)
       return c.MovedInfo;
@@ -1032,9 +1210,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       queryNear(0.5 * (b + c3), hb, hc).D > Delta || queryNear(0.5 * (c3 + a), hc, ha).D > Delta)
     {
       ++FailScreen;
+      lap(2);
       return false;
     }
   }
+  lap(2);
   // remesh -> input
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
@@ -1044,10 +1224,12 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     if (b > Delta)
     {
       ++FailR2I;
+      lap(3);
       return false;
     }
     c.TriBound[k] = b;
   }
+  lap(3);
   // input -> remesh: the input faces whose witnesses are removed or changed
   ++InStampNow;
   for (int f : p.OldFaces)
@@ -1063,8 +1245,24 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       c.Affected.push_back(t);
     }
   }
-  if (c.Affected.empty())
-    return true;
+  if (!c.Affected.empty() && !certifyInputFaces(p, c))
+    return false;
+  lap(4);
+  // Geometry, global part, last: it is the most expensive test that rarely fails.
+  const bool crosses = crossesOtherFaces(p);
+  lap(1);
+  if (crosses)
+  {
+    ++FailCrossing;
+    return false;
+  }
+  return true;
+}
+
+// Input-to-remesh part of certify(): the input faces c.Affected, against the new triangles and the
+// faces around the patch.
+bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
+{
   std::sort(c.Affected.begin(), c.Affected.end());
   // candidates: the new triangles and the unchanged faces around the patch
   std::vector<Cand> base;
@@ -1080,23 +1278,74 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   for (const auto& t : p.Tris)
     for (int v : t.V)
       addFacesAround(v, ringStamp, base);
-  std::vector<Cand> all, cands;
+  std::vector<Cand> all;
   std::vector<int> wit;
+  bool allReady = false;
   for (int t : c.Affected)
   {
-    all = base;
+    // Quick certificate: one candidate within the bound of all three corners bounds the whole face
+    // (the distance to a triangle is convex). It is the root test of boundInputTriangle without the
+    // full distance rows; tried first on what replaces the face's witnesses, then on the patch.
+    const auto& T = InT[t];
+    double quick = Inf;
+    int quickRef = 0;
+    auto covers = [&](const Vec3& A, const Vec3& B, const Vec3& C, int ref) {
+      double m = 0;
+      for (int j = 0; j < 3; ++j)
+      {
+        m = std::max(m, distanceToTriangle(InP[T[j]], A, B, C));
+        if (m > Delta)
+          return false;
+      }
+      quick = m;
+      quickRef = ref;
+      return true;
+    };
+    auto coversBase = [&](const Cand& b) { return covers(b.A, b.B, b.C, b.Ref); }; // (once per face: unprepared)
+    bool found = false;
     for (int w : InWit[t])
+    {
       if (FaceStamp[w] != ringStamp)
       {
-        auto fv = M.faceVertices(w);
-        all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
+        auto fv = M.faceVertices(w); // unchanged face away from the patch
+        if ((found = covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w)))
+          break;
+        continue;
       }
-    const auto& T = InT[t];
-    const Vec3 tc = (InP[T[0]] + InP[T[1]] + InP[T[2]]) / 3.0;
-    const double tr = std::sqrt(std::max({ (InP[T[0]] - tc).squaredNorm(),
-      (InP[T[1]] - tc).squaredNorm(), (InP[T[2]] - tc).squaredNorm() }));
-    pruneCandidates(all, tc, tr, Delta, cands);
-    double b = boundInputTriangle(t, cands, Delta, Inf, wit);
+      for (const auto& b : base) // the face itself, or the new triangle that keeps its id
+        if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
+        {
+          found = coversBase(b);
+          break;
+        }
+      if (found)
+        break;
+    }
+    if (found)
+    {
+      ++IQuick;
+      c.AffectedBound.push_back(quick);
+      c.Witnesses.push_back({ quickRef });
+      continue;
+    }
+    if (!allReady)
+    {
+      // one candidate list for all affected faces (the patch and every outside witness), so that
+      // the distance rows of their shared corners are computed once
+      all = base;
+      ++FaceStampNow;
+      for (int u : c.Affected)
+        for (int w : InWit[u])
+          if (FaceStamp[w] != ringStamp && FaceStamp[w] != FaceStampNow)
+          {
+            FaceStamp[w] = FaceStampNow;
+            auto fv = M.faceVertices(w);
+            all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
+          }
+      ++VRowNow;
+      allReady = true;
+    }
+    double b = boundInputTriangle(t, all, Delta, Inf, wit, true);
     if (b > Delta)
     {
       ++FailI2R;
@@ -1495,6 +1744,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
     S.hitVertexCap = true;
     return false;
   }
+  if (M.numVertices() >= RoundMaxV)
+    return false; // the escalation round's budget (run())
   // Refinement depth: a split vertex is one generation younger than the edge it splits. Bisection
   // alone does not raise angles, so past a few generations more splits only feed a runaway
   // refinement (seen at 40 degrees); the depth bound makes splits finite wherever they happen.
@@ -1655,6 +1906,8 @@ void Remesher::simplify()
     if (keep == Invalid)
       continue;
     ++S.simplifyCollapses;
+    if (2 * M.numFaces() < GridFaces)
+      gridRebuild();
     pushEdgesAround(keep);
   }
 }
@@ -1670,6 +1923,7 @@ void Remesher::simplify()
 // iterations are capped by MaxOps anyway.
 void Remesher::anglePass()
 {
+  gridRebuild();
   for (int f = 0; f < M.faceCapacity(); ++f)
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
@@ -1842,7 +2096,7 @@ void Remesher::finalRelocation()
 
 // ================================================================================================
 // Phase 5: output. Seam copies (locked vertices with one input id) become one point again. The
-// reported errors are the certificates refined to 5% of delta.
+// reported errors are the certificates refined to 5% of delta (unrefined after an abort).
 void Remesher::extract()
 {
   std::vector<int> map(M.vertexCapacity(), Invalid);
@@ -1882,9 +2136,12 @@ void Remesher::extract()
     double a = faceMinAngle(f);
     Res.faceMinAngle.push_back(a);
     omin = std::min(omin, a);
-    double e = boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), VI[fv[0]],
-      VI[fv[1]], VI[fv[2]], Inf, tol);
-    e = std::min(e, FErr[f]);
+    // after an abort the certificates are reported as they stand (valid, less tight): refining them
+    // would cost as much as a phase on a large mesh
+    double e = FErr[f];
+    if (!Aborted)
+      e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
+        VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol));
     Res.faceError.push_back(e);
     r2i = std::max(r2i, e);
     if (a < Theta - 1e-9)
@@ -1896,6 +2153,11 @@ void Remesher::extract()
   std::vector<int> wit;
   for (size_t t = 0; t < InT.size(); ++t)
   {
+    if (Aborted)
+    {
+      i2r = std::max(i2r, InErr[t]);
+      continue;
+    }
     cands.clear();
     ++FaceStampNow;
     for (int w : InWit[t])
@@ -1938,6 +2200,8 @@ bool Remesher::run()
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld\n", RCalls, RSplits, RViol, RExhaust);
+    std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld\n", IQuick, ICalls, ISplits, IEntries, IExact);
     last = now;
   };
   lap("setup");
@@ -1964,6 +2228,35 @@ bool Remesher::run()
   lap("final");
   extract();
   lap("extract");
+  // Escalation: where faces are left below theta and the split depth refused a split, the angle pass
+  // runs again with 4 more generations allowed, fresh treatment counts and a budget of new vertices
+  // (on the CAD corners of fandisk or max planck a sliver can need one or two more levels than
+  // elsewhere). At most EscalationRounds rounds, each a terminating angle pass. The result is kept
+  // only if its smallest angle is larger; otherwise the mesh from before is returned.
+  if (!Aborted && !S.reachedMinAngle && S.hitRefinementDepth && !S.hitVertexCap && !S.hitOperationCap)
+  {
+    const Result before = Res;
+    const int start = M.numVertices();
+    RoundMaxV = start + std::max(200, start / 4);
+    for (int round = 0; round < EscalationRounds && !Aborted && anyFaceBelowTheta() &&
+         M.numVertices() < RoundMaxV && !S.hitOperationCap;
+         ++round)
+    {
+      MaxGeneration += 4;
+      std::fill(Treated.begin(), Treated.end(), 0);
+      anglePass();
+    }
+    if (!Aborted && Opt.finalRelocation)
+      finalRelocation();
+    S.facesBelowMinAngle = 0;
+    extract();
+    lap("escalation");
+    if (Aborted || !(S.outputMinAngle > before.stats.outputMinAngle))
+    {
+      Res = before;
+      S.aborted = Aborted; // an abort during the escalation is still reported (found by the fuzzer)
+    }
+  }
   if (S.hitVertexCap)
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");
   if (S.hitOperationCap)
@@ -2035,7 +2328,20 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
     res.stats.reachedMinAngle = true;
     return res;
   }
-  Remesher r(points, tris, query, options, res);
+  // An input whose every angle is already at least theta needs no change: the angle pass finds no
+  // work, and the simplification and final relocation, which would change the whole surface, are
+  // skipped, so the output is the input (validated, consistently oriented, unused points left out).
+  // Not for theta = 0, which every mesh meets: there the phases run as the options ask.
+  Options opt = options;
+  bool perfect = opt.minAngle > 0;
+  for (size_t i = 0; perfect && i < tris.size(); ++i)
+    perfect = minAngle(points[tris[i][0]], points[tris[i][1]], points[tris[i][2]]) >= opt.minAngle;
+  if (perfect)
+  {
+    opt.initialSimplification = false;
+    opt.finalRelocation = false;
+  }
+  Remesher r(points, tris, query, opt, res);
   res.ok = r.run();
   return res;
 }

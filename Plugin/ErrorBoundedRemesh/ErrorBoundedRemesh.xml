@@ -1,7 +1,7 @@
 <!--
   Server-manager XML of vtkErrorBoundedRemesh (Filters/vtkErrorBoundedRemesh.h).
   Every default and every range below mirrors the C++ header exactly (default values and
-  vtkSetClampMacro ranges); Plugin/Testing/TestPluginXMLMatchesHeader.py checks that.
+  vtkSetClampMacro ranges); Plugin/Testing/TestPropertiesMatchHeader.py checks that.
   Ranges whose upper end is VTK_DOUBLE_MAX / VTK_INT_MAX / VTK_ID_MAX are given with a min only:
   an open upper end is what those clamps mean, and a max of 1e308 would make the GUI show a useless slider.
 -->
@@ -19,10 +19,17 @@
         worse, and keeps the two-sided Hausdorff distance to the input within the bound; the bound is
         certified, not sampled. The minimum angle is a goal, the error bound is a guarantee.
         The input must be a 2-manifold polygonal surface (vtkPolyData); polygons and strips are
-        triangulated, vertices and lines are dropped. The output has two cell arrays, MinimumAngle
-        (degrees, smallest angle of the cell) and ApproximationError (certified upper bound of the
-        distance from the cell to the input, world units), and field data summarising the run.
-        Input point and cell data are not carried over.
+        triangulated, vertices and lines are dropped, points with identical coordinates are welded
+        (a triangle soup works), triangles that repeat a point or another triangle are dropped, and
+        points no cell uses are ignored; non-manifold input and NaN coordinates are errors that name
+        an example. With Minimum Angle above 0, a mesh whose every angle is already at least Minimum
+        Angle is returned as the cleaning above leaves it (no simplification, no relocation).
+        The output has two cell arrays, MinimumAngle (degrees, smallest angle of the cell) and
+        ApproximationError (certified upper bound of the distance from the cell to the input, world
+        units), and field data summarising the run. Input point data is interpolated at the closest
+        point on the input, cell data copied from the closest input cell, field data copied (Pass
+        Input Arrays). Aborting leaves the valid mesh reached so far (without the input's point and
+        cell arrays).
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -59,8 +66,9 @@
         <DoubleRangeDomain name="range" min="0.0"/>
         <Documentation>
           Error bound delta on the two-sided Hausdorff distance between output and input, read
-          according to Hausdorff Distance Mode: by default a fraction of the input's bounding-box
-          diagonal (default 0.002, i.e. 0.2%), else an absolute distance in world units.
+          according to Hausdorff Distance Mode: by default a fraction of the bounding-box diagonal
+          of the surface's points (isolated points ignored) (default 0.002, i.e. 0.2%), else an
+          absolute distance in world units.
           Must be greater than 0; range [0, VTK_DOUBLE_MAX].
         </Documentation>
       </DoubleVectorProperty>
@@ -75,8 +83,9 @@
           <Entry value="1" text="Absolute distance"/>
         </EnumerationDomain>
         <Documentation>
-          How Maximum Hausdorff Distance is read: relative to the input's bounding-box diagonal
-          (0, default) or as an absolute distance in world units (1).
+          How Maximum Hausdorff Distance is read: relative to the bounding-box diagonal of the
+          surface's points, isolated points ignored (0, default), or as an absolute distance in
+          world units (1).
         </Documentation>
       </IntVectorProperty>
 
@@ -106,6 +115,36 @@
           region already had a smaller one). Default 10, range [0, 59].
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="WeldDuplicatePoints"
+                         label="Weld Duplicate Points"
+                         command="SetWeldDuplicatePoints"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Weld points with identical coordinates before remeshing, so that a triangle soup (every
+          triangle with its own copies of its points, as an STL file read without merging) is one
+          surface. Only exact duplicates are merged. Turn off to keep coincident points apart (a crack
+          whose two sides share coordinates then stays open). Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PassInputArrays"
+                         label="Pass Input Arrays"
+                         command="SetPassInputArrays"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Carry the input's arrays to the output: point data interpolated at each output vertex's
+          closest point on the input, cell data copied from the input cell closest to each output
+          cell's centroid, field data copied. Arrays that cannot be carried (non-numeric point arrays,
+          arrays of the wrong length, ghost arrays, global ids) are named in a warning; where an input
+          array has the name of one of the filter's own, the filter's own wins. Off: the output has
+          only the filter's own arrays. Default on.
+        </Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="AllowFlips"
                          label="Allow Flips"
@@ -182,7 +221,8 @@
                             information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>
-          Result: the largest certified distance bound of an output cell to the input, world units.
+          Result: the certified two-sided Hausdorff bound of the output, world units: the larger of
+          the certified bounds from the output to the input and from the input to the output.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AbsoluteErrorBound"
@@ -191,7 +231,7 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>
           Result: the error bound of the last run in world units (Maximum Hausdorff Distance, scaled
-          by the bounding-box diagonal in relative mode).
+          by the bounding-box diagonal of the surface's points in relative mode).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ReachedMinimumAngle"
