@@ -3,7 +3,8 @@
 // broken, meshes and random options (FuzzCase.h decodes the bytes). Every run must either be refused
 // cleanly, exactly when the input or the options break a precondition (ebrRemesher.h), or succeed
 // with an output whose every claim holds when checked independently (FuzzChecks.h):
-//  - indices in range and distinct per face, every output point used, coordinates finite;
+//  - indices in range and distinct per face, every output point used, coordinates finite, and no
+//    degenerate face (angle below 1e-11 degrees) unless the input had one (below 1e-6);
 //  - a 2-manifold (own edge and fan counting, and Mesh::fromTriangles + validate()) with the input's
 //    Euler characteristic, boundary loops, components and orientability;
 //  - the reported minimum angle (overall and per face) equals the one recomputed here, all angles are
@@ -181,6 +182,15 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
       s.outputMinAngle, own);
   if (s.reachedMinAngle)
     FUZZ_CHECK(own >= theta - 1e-9, "reports reaching %.17g degrees, but an angle is %.17g", theta, own);
+  // Non-degenerate faces: operators only make triangles of relative area above 1e-12 (angles above
+  // about 6e-11 degrees), and midpoint splits of a face at most halve its smallest angle a few times,
+  // so an input without (nearly) degenerate faces cannot give an output with one.
+  double inOwn = 180;
+  for (const auto& t : inT)
+    inOwn = std::min(inOwn, faceAngle(c.P, t));
+  if (inOwn >= 1e-6 && nt > 0)
+    FUZZ_CHECK(own >= 1e-11, "a degenerate output face (angle %.3g degrees) from an input whose smallest angle is %.3g",
+      own, inOwn);
   FUZZ_CHECK(s.facesBelowMinAngle >= surelyBelow && s.facesBelowMinAngle <= maybeBelow,
     "reports %d faces below theta, %d to %d are", s.facesBelowMinAngle, surelyBelow, maybeBelow);
   FUZZ_CHECK(s.reachedMinAngle == (s.facesBelowMinAngle == 0), "reached %d with %d faces below theta",
