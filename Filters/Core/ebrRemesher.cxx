@@ -921,9 +921,11 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // distance to a triangle is 1-Lipschitz, and every point of the piece is within the cover radius of
 // a corner). Such a candidate cannot make any decision there: a piece is certified only by entries
 // at or below the limit, and where a corner's nearest candidate is above the limit the violation
-// is proven whichever candidates are kept. So the bound, the decisions and the witnesses are those
-// of the full candidate set, and a piece costs its local candidates, not all of them (an input face
-// under hundreds of small remesh faces was measured at 2 million entries per certificate).
+// is proven whichever candidates are kept. So which pieces are certified, hence the decision and,
+// on success, the bound and the witnesses, are those of the full candidate set (only the value
+// returned for a failure may differ), and a piece costs its local candidates, not all of them (an
+// input face under hundreds of small remesh faces was measured at 2 million entries per
+// certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
   std::vector<int>& witnesses, bool sharedRows)
 {
