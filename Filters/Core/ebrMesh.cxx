@@ -559,22 +559,8 @@ bool Mesh::isCollapseOk(int h) const
     int w = HTo[a];
     if (w != v1 && sameSurfaceVertex(w, v1))
       return false;
-    if (w != v1 && w != vl && w != vr)
-    {
-      int c1 = v1;
-      do
-      {
-        int b = VOut[c1], sb = b;
-        if (b != Invalid)
-          do
-          {
-            if (sameSurfaceVertex(HTo[b], w))
-              return false;
-            b = rotate(b);
-          } while (b != sb);
-        c1 = VCopy[c1];
-      } while (c1 != v1);
-    }
+    if (w != v1 && w != vl && w != vr && surfaceNeighbours(v1, w))
+      return false;
     a = rotate(a);
   } while (a != sa);
   return true;
