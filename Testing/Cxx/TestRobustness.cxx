@@ -69,6 +69,16 @@ vtkSmartPointer<vtkPolyData> makePolyData(
   return pd;
 }
 
+// Adds the cell data array "InputCell": each cell's own id (checkCellIds reads it back).
+void addCellIds(vtkPolyData* pd)
+{
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("InputCell");
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    ids->InsertNextValue(c);
+  pd->GetCellData()->AddArray(ids);
+}
+
 std::vector<std::array<double, 3>> pointsOf(vtkPolyData* pd)
 {
   std::vector<std::array<double, 3>> p(static_cast<size_t>(pd->GetNumberOfPoints()));
@@ -148,11 +158,7 @@ vtkSmartPointer<vtkPolyData> quadTorus(int n, int m)
       else if (i % 8 != 0)
         c.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
   auto pd = makePolyData(p, c);
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("InputCell");
-  for (vtkIdType k = 0; k < pd->GetNumberOfCells(); ++k)
-    ids->InsertNextValue(k);
-  pd->GetCellData()->AddArray(ids);
+  addCellIds(pd);
   return pd;
 }
 
@@ -661,11 +667,7 @@ TEST_CASE(BadInputMixedCells)
   pd->SetVerts(verts);
   pd->SetLines(lines);
   pd->SetStrips(strips);
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("InputCell");
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-    ids->InsertNextValue(c);
-  pd->GetCellData()->AddArray(ids);
+  addCellIds(pd);
   Log log;
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
@@ -690,11 +692,7 @@ TEST_CASE(BadInputShortCellsAreDropped)
   const vtkIdType s[2] = { 1, bad };
   strips->InsertNextCell(2, s); // cell nt + 2
   pd->SetStrips(strips);
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("InputCell");
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-    ids->InsertNextValue(c);
-  pd->GetCellData()->AddArray(ids);
+  addCellIds(pd);
   Log log;
   auto f = run(pd, log);
   CHECK_MSG(log.Errors.empty(), all(log.Errors));
@@ -1099,16 +1097,11 @@ TEST_CASE(ArraysPointDataOfASoupComeFromTheFaceFound)
 TEST_CASE(ArraysCellDataFromClosestCell)
 {
   auto pd = bareMesh("sphere_uv.vtp");
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("InputCell");
+  addCellIds(pd);
   vtkNew<vtkStringArray> names;
   names->SetName("Name");
   for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-  {
-    ids->InsertNextValue(c);
     names->InsertNextValue("cell " + std::to_string(c));
-  }
-  pd->GetCellData()->AddArray(ids);
   pd->GetCellData()->AddArray(names);
   Log log;
   auto f = run(pd, log);
@@ -1257,11 +1250,7 @@ TEST_CASE(ArraysUnnamedAndDuplicateNames)
 TEST_CASE(ArraysSwitchedOff)
 {
   auto pd = sphere(14); // with its normals
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("InputCell");
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-    ids->InsertNextValue(c);
-  pd->GetCellData()->AddArray(ids);
+  addCellIds(pd);
   vtkNew<vtkStringArray> provenance;
   provenance->SetName("Provenance");
   provenance->InsertNextValue("x");
@@ -1296,11 +1285,7 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
     lin->InsertNextValue(linear(x));
   }
   input->GetPointData()->AddArray(lin);
-  vtkNew<vtkIdTypeArray> cellIds;
-  cellIds->SetName("InputCell");
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-    cellIds->InsertNextValue(c);
-  input->GetCellData()->AddArray(cellIds);
+  addCellIds(input);
   Log log;
   auto t0 = Clock::now();
   auto full = run(input, log);
