@@ -426,8 +426,8 @@ inline int fanWedges(
     const double turn = px[a] * py[b] - py[a] * px[b]; // sin of the gap, up to a positive factor
     if (!(turn > 1e-9))
     {
-      const double ux = px[a] / std::hypot(px[a], py[a]), uy = py[a] / std::hypot(px[a], py[a]);
-      const double vx = px[b] / std::hypot(px[b], py[b]), vy = py[b] / std::hypot(px[b], py[b]);
+      const double la = std::hypot(px[a], py[a]), lb = std::hypot(px[b], py[b]);
+      const double ux = px[a] / la, uy = py[a] / la, vx = px[b] / lb, vy = py[b] / lb;
       double mx = ux + vx, my = uy + vy;
       if (turn < -1e-9 && mx * mx + my * my > 1e-12)
       {
