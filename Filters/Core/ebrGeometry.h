@@ -402,13 +402,14 @@ inline int fanWedges(
   e1.normalize();
   const Vec3 e2 = nn.cross(e1);
   // sorted by a pseudo-angle in [0, 4), monotonic in the angle (no trigonometry)
-  double ang[MaxIn], px[MaxIn], py[MaxIn];
+  double ang[MaxIn], px[MaxIn], py[MaxIn], len[MaxIn];
   int order[MaxIn];
   for (int i = 0; i < k; ++i)
   {
     const double x = (w[i] - o).dot(e1), y = (w[i] - o).dot(e2), l = std::abs(x) + std::abs(y);
     if (!(l > 0))
       return 0; // on the axis
+    len[i] = l;
     px[i] = x / l;
     py[i] = y / l;
     ang[i] = y >= 0 ? 1 - px[i] : 3 + px[i];
@@ -439,7 +440,9 @@ inline int fanWedges(
         mx = -uy; // half a turn (or the same direction: then rejected below): a quarter turn on
         my = ux;
       }
-      rays[m] = o + mx * e1 + my * e2;
+      // (at the fan's own size from o, not at a unit distance: a point o + unit vector rounds
+      // differently at every scale of the coordinates, and vanishes into o far from the origin)
+      rays[m] = o + (0.5 * (len[a] + len[b])) * (mx * e1 + my * e2);
       first[m] = a;
       second[m++] = b;
     }
@@ -456,7 +459,8 @@ inline int fanWedges(
  * gap wedge is split in the middle, and a run of gap wedges takes the candidate of the wedge before
  * it for its first half and of the wedge after it for its second half, so that points of a gap next
  * to a fan triangle (a piece touching the gap by rounding) are bounded by that triangle. rays and
- * cand must hold 2 m entries. Returns the new number of wedges, 0 if no wedge has a candidate.
+ * cand must hold 2 m entries. Returns the new number of wedges, 0 if no wedge has a candidate (or a
+ * ray lies on the axis).
  */
 inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int m)
 {
@@ -467,10 +471,12 @@ inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int 
   if (!any || m > Max / 2)
     return 0;
   const Vec3 nn = n.normalized();
-  auto dir = [&](const Vec3& x) {
+  // the in-plane offset of x from o, and its length
+  auto offset = [&](const Vec3& x, double& l) {
     Vec3 d = x - o;
     d -= d.dot(nn) * nn;
-    return d.normalized();
+    l = d.norm();
+    return d;
   };
   Vec3 r[Max];
   int c[Max], k = 0;
@@ -480,8 +486,14 @@ inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int 
     c[k++] = cand[s];
     if (cand[s] < 0)
     {
-      // (each wedge spans less than half a turn, so the sum is strictly inside it)
-      r[k] = o + dir(rays[s]) + dir(rays[(s + 1) % m]);
+      // (each wedge spans less than half a turn, so the sum of the two unit directions is strictly
+      // inside it; it is placed at the rays' own distance from o, which keeps the result
+      // homogeneous in the coordinates: see fanWedges)
+      double la, lb;
+      const Vec3 da = offset(rays[s], la), db = offset(rays[(s + 1) % m], lb);
+      if (!(la > 0 && lb > 0))
+        return 0; // (a ray on the axis: not from fanWedges)
+      r[k] = o + (0.5 * (la + lb)) * (da / la + db / lb);
       c[k++] = -1;
     }
   }

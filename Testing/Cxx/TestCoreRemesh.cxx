@@ -259,7 +259,7 @@ TEST_CASE(WedgeBoundIsAnUpperBound)
     s = s * 1103515245u + 12345u;
     return ((s >> 8) & 0xFFFF) / 65535.0;
   };
-  int accepted = 0, flat = 0, gaps = 0;
+  int accepted = 0, flat = 0, gaps = 0, extraRays = 0;
   for (int trial = 0; trial < 600; ++trial)
   {
     const int k = 2 + trial % 7;
@@ -317,6 +317,32 @@ TEST_CASE(WedgeBoundIsAnUpperBound)
     auto triD = [&](int t, const Vec3& x) { return triDist(x, o, w[t], w[(t + 1) % k]); };
     const double b =
       ebr::wedgeBound(q, o, n, rays2, m2, [&](int i, const Vec3& x) { return triD(cand2[i], x); }, 1e300);
+    // homogeneous in the coordinates: on a copy scaled by a power of two (exact), the rays, the
+    // wedges and the bound are the same, scaled (an absolute length such as a unit offset from o
+    // breaks that, and with it the remesher's scale invariance)
+    for (int shift : { -20, 30 })
+    {
+      auto sc = [&](const Vec3& x) { return Vec3(std::ldexp(x[0], shift), std::ldexp(x[1], shift), std::ldexp(x[2], shift)); };
+      std::vector<Vec3> ws(k);
+      for (int i = 0; i < k; ++i)
+        ws[i] = sc(w[i]);
+      const Vec3 os = sc(o), qs[3] = { sc(q[0]), sc(q[1]), sc(q[2]) };
+      Vec3 raysS[64];
+      int firstS[32], secondS[32], candS[64];
+      const int mS = ebr::fanWedges(os, n, ws.data(), k, raysS, firstS, secondS);
+      CHECK(mS == m);
+      std::copy(cand, cand + m, candS);
+      const int m2S = mS == m ? ebr::fillFanGaps(os, n, raysS, candS, m) : -1;
+      CHECK(m2S == m2);
+      bool same = m2S == m2;
+      for (int i = 0; i < m2 && same; ++i)
+        same = raysS[i] == sc(rays2[i]) && candS[i] == cand2[i];
+      CHECK_MSG(same, "rays of the fan scaled by 2^" + std::to_string(shift) + " are not the scaled rays");
+      const double bS = ebr::wedgeBound(qs, os, n, raysS, m2,
+        [&](int i, const Vec3& x) { return triDist(x, os, ws[cand2[i]], ws[(cand2[i] + 1) % k]); }, 1e300);
+      CHECK_MSG(bS == std::ldexp(b, shift), "the bound scaled by 2^" + std::to_string(shift) + " is not the scaled bound");
+    }
+    extraRays += m > k || m2 > m;
     double seen = 0;
     const int ns = 40;
     for (int i = 0; i <= ns; ++i)
@@ -360,6 +386,7 @@ TEST_CASE(WedgeBoundIsAnUpperBound)
   }
   CHECK(accepted > 400);
   CHECK(gaps > 50);
+  CHECK(extraRays > 50); // (the rays fanWedges and fillFanGaps add, whose placement the scaling checks)
   CHECK(flat > 5);
   // no partition: one point, a point on the axis, two points in one direction
   const Vec3 o(0, 0, 0), n(0, 0, 1);
