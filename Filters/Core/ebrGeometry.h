@@ -517,6 +517,71 @@ inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int 
   return k;
 }
 
+/**
+ * The part of the triangle q whose lines along n meet the triangle (a, b, c): q clipped by the three
+ * planes through the edges of (a, b, c) parallel to n (the prism over the triangle). poly gets the
+ * convex polygon (at most 6 corners, room for 8); returns its number of corners, 0 when it is empty
+ * or when (a, b, c) is edge-on to n.
+ */
+inline int clipToPrism(const Vec3 q[3], const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, Vec3* poly)
+{
+  const double orient = (b - a).cross(c - a).dot(n);
+  if (!(orient != 0))
+    return 0;
+  const double sign = orient > 0 ? 1.0 : -1.0;
+  const Vec3 t[3] = { a, b, c };
+  Vec3 tmp[8];
+  int np = 3;
+  for (int j = 0; j < 3; ++j)
+    poly[j] = q[j];
+  for (int e = 0; e < 3 && np > 0; ++e)
+  {
+    const Vec3 edge = t[(e + 1) % 3] - t[e];
+    double val[8];
+    for (int j = 0; j < np; ++j)
+      val[j] = sign * edge.cross(poly[j] - t[e]).dot(n);
+    int nt = 0;
+    for (int j = 0; j < np; ++j)
+    {
+      const int l = (j + 1) % np;
+      if (val[j] >= 0)
+        tmp[nt++] = poly[j];
+      if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
+        tmp[nt++] = poly[j] + (val[j] / (val[j] - val[l])) * (poly[l] - poly[j]);
+    }
+    np = nt;
+    for (int j = 0; j < np; ++j)
+      poly[j] = tmp[j];
+  }
+  return np;
+}
+
+/**
+ * Whether the segment (e0, e1) may meet the triangle q seen along n (both projected to a plane
+ * normal to n): false only when one of the four candidate separating lines (q's edges, the
+ * segment's line) separates them by more than a margin of 1e-9 of their size, so a true "meets"
+ * is never answered false.
+ */
+inline bool segmentMayMeetAlong(const Vec3& e0, const Vec3& e1, const Vec3 q[3], const Vec3& n)
+{
+  const double size = std::sqrt(std::max({ (q[1] - q[0]).squaredNorm(), (q[2] - q[1]).squaredNorm(),
+    (q[0] - q[2]).squaredNorm(), (e1 - e0).squaredNorm() }));
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vec3 m = (k < 3 ? q[(k + 1) % 3] - q[k] : e1 - e0).cross(n);
+    const double margin = 1e-9 * size * m.norm();
+    // (relative to q[0], so that the rounding is that of the local differences, not of the
+    // coordinates: far from the origin these differ by orders of magnitude)
+    const double s0 = m.dot(e0 - q[0]), s1 = m.dot(e1 - q[0]);
+    const double t0 = 0, t1 = m.dot(q[1] - q[0]), t2 = m.dot(q[2] - q[0]);
+    const double slo = std::min(s0, s1), shi = std::max(s0, s1);
+    const double tlo = std::min({ t0, t1, t2 }), thi = std::max({ t0, t1, t2 });
+    if (shi < tlo - margin || thi < slo - margin)
+      return false;
+  }
+  return true;
+}
+
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
 inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -307,6 +307,9 @@ private:
   std::vector<int> PIdx, RootIdx, FanWit;
   std::vector<double> PVal, RootRows, MidVal;
   void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
+  double prismBound(const Vec3 q[3], const VInfo ci[3], double stop) const;
+  mutable std::vector<int> PatchFaces, PatchStamp;
+  mutable int PatchStampNow = 0;
   mutable std::vector<RPiece> RPool;
   mutable std::vector<std::pair<double, int>> RHeap;
   std::vector<IPiece> IHeap;
@@ -379,7 +382,7 @@ private:
   int MaxV = 0;
   bool Aborted = false;
   double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0, RFanWins = 0;
+  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0, RFanWins = 0, RPrisms = 0, RPrismWins = 0;
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -527,6 +530,7 @@ bool Remesher::setUp()
     VI[v].F = TmpFaces.empty() ? Invalid : TmpFaces[0];
   }
   InStamp.assign(nt, 0);
+  PatchStamp.assign(nt, 0);
   FaceStamp.assign(M.faceCapacity(), 0);
   GridKeys.assign(M.faceCapacity(), {});
   gridRebuild();
@@ -828,7 +832,92 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
       }
     }
   }
+  // The piece spans several input faces: the prism bound over the patch under it.
+  if (!(upper <= limit && upper <= enough) && pc.Lower <= limit)
+    upper = std::min(upper, prismBound(q, pc.I, upper));
   pc.Upper = upper;
+}
+
+// Prism bound of a piece q over a patch of the input seen along q's normal n. Each patch face T
+// bounds the part of q over it (clipToPrism: a convex polygon, at whose corners the convex d(., T) is
+// largest), and the parts cover q if (1) some part is not empty and (2) every edge of a patch face
+// whose projection may meet q's is shared with another patch face lying on its other side (both
+// faces not edge-on). Proof of the cover: let U be the union of the patch faces' projections. A
+// point of q in U is inside U: inside a face, or on an edge of type (2) (covered from both sides),
+// or at a patch vertex inside q, all of whose edges then meet q, so its whole input fan is in the
+// patch with each face on the other side of the edge from the last, turning one way by whole
+// turns (its neighbourhood is covered). So q and U meet in a set both open and closed in q, which
+// is connected: all of q. The patch grows from the corners' closest faces across edges that may
+// meet q (at most MaxPatch faces). Returns Inf when it does not apply or its bound exceeds `stop`.
+constexpr int MaxPatch = 48;
+double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) const
+{
+  const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
+  if (!(n.squaredNorm() > 0) || !std::isfinite(n.squaredNorm()))
+    return Inf;
+  ++RPrisms;
+  const double nl = std::sqrt(n.squaredNorm());
+  ++PatchStampNow;
+  auto& patch = PatchFaces;
+  patch.clear();
+  for (int j = 0; j < 3; ++j)
+    if (ci[j].F != Invalid && PatchStamp[ci[j].F] != PatchStampNow)
+    {
+      PatchStamp[ci[j].F] = PatchStampNow;
+      patch.push_back(ci[j].F);
+    }
+  for (size_t i = 0; i < patch.size(); ++i)
+  {
+    const int f = patch[i];
+    const auto& t = InT[f];
+    const Vec3 &A = InP[t[0]], &B = InP[t[1]], &C = InP[t[2]];
+    // (not edge-on, with a margin that rounding cannot cross)
+    if (!(std::abs((B - A).cross(C - A).dot(n)) > 1e-9 * (B - A).norm() * (C - A).norm() * nl))
+      return Inf;
+    for (int e = 0; e < 3; ++e)
+    {
+      const Vec3 &e0 = InP[t[e]], &e1 = InP[t[(e + 1) % 3]], &apex = InP[t[(e + 2) % 3]];
+      if (!segmentMayMeetAlong(e0, e1, q, n))
+        continue;
+      const int g = InAdj[f][e];
+      if (g == Invalid)
+        return Inf; // an input boundary over q
+      const auto& tg = InT[g];
+      int k = 0;
+      while (k < 2 && (tg[k] == t[e] || tg[k] == t[(e + 1) % 3]))
+        ++k;
+      const Vec3 d = e1 - e0;
+      const double s1 = d.cross(apex - e0).dot(n), s2 = d.cross(InP[tg[k]] - e0).dot(n);
+      if (!((s1 > 0 && s2 < 0) || (s1 < 0 && s2 > 0)))
+        return Inf; // a fold seen along n (g's own test keeps s2 clear of rounding)
+      if (PatchStamp[g] != PatchStampNow)
+      {
+        if (static_cast<int>(patch.size()) >= MaxPatch)
+          return Inf;
+        PatchStamp[g] = PatchStampNow;
+        patch.push_back(g);
+      }
+    }
+  }
+  double b = 0;
+  bool any = false;
+  for (int f : patch)
+  {
+    const auto& t = InT[f];
+    Vec3 poly[8];
+    const int np = clipToPrism(q, InP[t[0]], InP[t[1]], InP[t[2]], n, poly);
+    any = any || np > 0;
+    for (int j = 0; j < np; ++j)
+    {
+      b = std::max(b, inputDistanceTo(poly[j], f));
+      if (!(b <= stop))
+        return Inf;
+    }
+  }
+  if (!any)
+    return Inf;
+  ++RPrismWins;
+  return b;
 }
 
 double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
@@ -2480,7 +2569,7 @@ bool Remesher::run()
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
-    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld)\n", RCalls, RSplits, RViol, RExhaust, RFans, RFanWins);
+    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", RCalls, RSplits, RViol, RExhaust, RFans, RFanWins, RPrisms, RPrismWins);
     std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
     std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", IQuick, ICalls, ISplits, IEntries, IExact, IFans, IFanWins);
     last = now;

@@ -405,6 +405,97 @@ TEST_CASE(WedgeBoundIsAnUpperBound)
   CHECK(ebr::fanWedges(o, n, good, 3, rays, first, second) == 3);
 }
 
+TEST_CASE(PrismPartsCoverAPieceOverAHeightField)
+{
+  // A jittered 6 x 6 height field and random pieces (tilted, inside its footprint): the parts of a
+  // piece over the grid's triangles (clipToPrism along the piece's normal, each bounded at its
+  // corners by that triangle) must cover the piece, so their bound is at least the distance to the
+  // grid that dense sampling sees, with this file's own distance. segmentMayMeetAlong must never
+  // say "apart" for a segment that sampling sees inside the piece's projection.
+  unsigned s = 777;
+  auto rnd = [&]() {
+    s = s * 1103515245u + 12345u;
+    return ((s >> 8) & 0xFFFF) / 65535.0;
+  };
+  const int g = 6;
+  std::vector<Vec3> P;
+  for (int j = 0; j <= g; ++j)
+    for (int i = 0; i <= g; ++i)
+      P.emplace_back(i + 0.3 * (rnd() - 0.5) * (i > 0 && i < g), j + 0.3 * (rnd() - 0.5) * (j > 0 && j < g),
+        0.4 * (rnd() - 0.5));
+  std::vector<std::array<int, 3>> T;
+  for (int j = 0; j < g; ++j)
+    for (int i = 0; i < g; ++i)
+    {
+      const int a = j * (g + 1) + i, b = a + 1, c = a + g + 1, d = c + 1;
+      T.push_back({ a, b, d });
+      T.push_back({ a, d, c });
+    }
+  int covered = 0, meetsChecked = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    Vec3 q[3];
+    for (auto& x : q)
+      x = Vec3(1 + 4 * rnd(), 1 + 4 * rnd(), 0.3 * (rnd() - 0.5));
+    const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
+    if (n.norm() < 0.5 || std::abs(n[2]) < 0.5 * n.norm())
+      continue;
+    double b = 0;
+    for (const auto& t : T)
+    {
+      Vec3 poly[8];
+      const int np = ebr::clipToPrism(q, P[t[0]], P[t[1]], P[t[2]], n, poly);
+      CHECK(np <= 6);
+      for (int j = 0; j < np; ++j)
+        b = std::max(b, triDist(poly[j], P[t[0]], P[t[1]], P[t[2]]));
+    }
+    double seen = 0;
+    const int ns = 30;
+    for (int i = 0; i <= ns; ++i)
+      for (int j = 0; i + j <= ns; ++j)
+      {
+        const double u = double(i) / ns, v = double(j) / ns;
+        const Vec3 x = (1 - u - v) * q[0] + u * q[1] + v * q[2];
+        double d = 1e300;
+        for (const auto& t : T)
+          d = std::min(d, triDist(x, P[t[0]], P[t[1]], P[t[2]]));
+        seen = std::max(seen, d);
+      }
+    CHECK_MSG(seen <= b + 1e-12, std::to_string(seen) + " > " + std::to_string(b));
+    ++covered;
+    // segments of the grid against the piece, seen along n
+    const Vec3 nn = n.normalized();
+    for (const auto& t : T)
+      for (int e = 0; e < 3; ++e)
+      {
+        const Vec3 &e0 = P[t[e]], &e1 = P[t[(e + 1) % 3]];
+        bool inside = false;
+        for (int k = 0; k <= 40 && !inside; ++k)
+        {
+          const Vec3 x = e0 + (k / 40.0) * (e1 - e0);
+          double sgn[3];
+          for (int m = 0; m < 3; ++m)
+            sgn[m] = (q[(m + 1) % 3] - q[m]).cross(x - q[m]).dot(nn);
+          inside = (sgn[0] >= 0 && sgn[1] >= 0 && sgn[2] >= 0) || (sgn[0] <= 0 && sgn[1] <= 0 && sgn[2] <= 0);
+        }
+        if (inside)
+        {
+          ++meetsChecked;
+          CHECK(ebr::segmentMayMeetAlong(e0, e1, q, n));
+        }
+      }
+  }
+  CHECK(covered > 150);
+  CHECK(meetsChecked > 1000);
+  // apart: a segment beside a triangle, and one crossing it
+  const Vec3 q[3] = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) }, up(0, 0, 1);
+  CHECK(!ebr::segmentMayMeetAlong(Vec3(1, 1, 5), Vec3(2, 0.5, -5), q, up));
+  CHECK(ebr::segmentMayMeetAlong(Vec3(-1, 0.2, 5), Vec3(2, 0.2, -5), q, up));
+  // edge-on triangle: no part
+  Vec3 poly[8];
+  CHECK(ebr::clipToPrism(q, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1), up, poly) == 0);
+}
+
 TEST_CASE(TinyBoundOnFlatFacesIsCertifiedWithoutRefiningToIt)
 {
   // A flat 4 x 4 grid with two interior vertices pulled towards their neighbours (slivers of a few
