@@ -2517,23 +2517,32 @@ void Remesher::extract()
     if (a < Theta - 1e-9)
       ++S.facesBelowMinAngle;
   }
-  // input -> remesh: tighten each certificate against its witnesses and their neighbours
+  // input -> remesh: tighten the certificates against their witnesses and their neighbours, largest
+  // first. Only the maximum is reported, and a face whose certificate is already at most the
+  // maximum so far cannot raise it, nor can any after it: the result is that of refining every face.
   double i2r = 0;
   std::vector<Cand> cands;
   std::vector<int> wit;
+  std::vector<int> order(InT.size());
   for (size_t t = 0; t < InT.size(); ++t)
+    order[t] = static_cast<int>(t);
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b) { return InErr[a] > InErr[b] || (InErr[a] == InErr[b] && a < b); });
+  for (int t : order)
   {
     if (Aborted)
     {
       i2r = std::max(i2r, InErr[t]);
       continue;
     }
+    if (InErr[t] <= i2r)
+      break;
     cands.clear();
     ++FaceStampNow;
     for (int w : InWit[t])
       for (int v : M.faceVertices(w))
         addFacesAround(v, FaceStampNow, cands);
-    double b = boundInputTriangle(static_cast<int>(t), cands, Inf, tol, wit);
+    double b = boundInputTriangle(t, cands, Inf, tol, wit);
     i2r = std::max(i2r, std::min(b, InErr[t]));
   }
   S.outputVertices = static_cast<int>(Res.points.size());
