@@ -557,29 +557,58 @@ inline int clipToPrism(const Vec3 q[3], const Vec3& a, const Vec3& b, const Vec3
 }
 
 /**
- * Whether the segment (e0, e1) may meet the triangle q seen along n (both projected to a plane
- * normal to n): false only when one of the four candidate separating lines (q's edges, the
- * segment's line) separates them by more than a margin of 1e-9 of their size, so a true "meets"
- * is never answered false.
+ * Whether a segment (e0, e1) may meet the triangle q seen along n (both projected to a plane normal
+ * to n): false only when one of the four candidate separating lines (q's edges, the segment's line)
+ * separates them by more than a margin of 1e-9 of their size, so a true "meets" is never answered
+ * false. Values are taken relative to q[0], so that the rounding is that of local differences, not
+ * of the coordinates (far from the origin these differ by orders of magnitude). The three axes of
+ * q's edges are computed once per triangle.
  */
+struct SeparationAlong
+{
+  SeparationAlong(const Vec3 q[3], const Vec3& n)
+    : O(q[0])
+    , N(n)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 e = q[(k + 1) % 3] - q[k];
+      L2 = std::max(L2, e.squaredNorm());
+      M[k] = e.cross(n);
+      D[k] = q[k] - q[0];
+      ML[k] = M[k].norm();
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double t1 = M[k].dot(D[1]), t2 = M[k].dot(D[2]);
+      Lo[k] = std::min({ 0.0, t1, t2 });
+      Hi[k] = std::max({ 0.0, t1, t2 });
+    }
+  }
+  bool mayMeet(const Vec3& e0, const Vec3& e1) const
+  {
+    const Vec3 a = e0 - O, b = e1 - O, d = e1 - e0;
+    const double size = std::sqrt(std::max(L2, d.squaredNorm()));
+    for (int k = 0; k < 3; ++k)
+    {
+      const double margin = 1e-9 * size * ML[k];
+      const double s0 = M[k].dot(a), s1 = M[k].dot(b);
+      if (std::max(s0, s1) < Lo[k] - margin || Hi[k] < std::min(s0, s1) - margin)
+        return false;
+    }
+    const Vec3 m = d.cross(N);
+    const double margin = 1e-9 * size * m.norm();
+    const double s = m.dot(a); // (the segment's own value, at both ends)
+    const double t0 = -s, t1 = m.dot(D[1]) - s, t2 = m.dot(D[2]) - s;
+    return !(std::max({ t0, t1, t2 }) < -margin || std::min({ t0, t1, t2 }) > margin);
+  }
+  Vec3 O, N, M[3], D[3];
+  double ML[3], Lo[3], Hi[3], L2 = 0;
+};
+
 inline bool segmentMayMeetAlong(const Vec3& e0, const Vec3& e1, const Vec3 q[3], const Vec3& n)
 {
-  const double size = std::sqrt(std::max({ (q[1] - q[0]).squaredNorm(), (q[2] - q[1]).squaredNorm(),
-    (q[0] - q[2]).squaredNorm(), (e1 - e0).squaredNorm() }));
-  for (int k = 0; k < 4; ++k)
-  {
-    const Vec3 m = (k < 3 ? q[(k + 1) % 3] - q[k] : e1 - e0).cross(n);
-    const double margin = 1e-9 * size * m.norm();
-    // (relative to q[0], so that the rounding is that of the local differences, not of the
-    // coordinates: far from the origin these differ by orders of magnitude)
-    const double s0 = m.dot(e0 - q[0]), s1 = m.dot(e1 - q[0]);
-    const double t0 = 0, t1 = m.dot(q[1] - q[0]), t2 = m.dot(q[2] - q[0]);
-    const double slo = std::min(s0, s1), shi = std::max(s0, s1);
-    const double tlo = std::min({ t0, t1, t2 }), thi = std::max({ t0, t1, t2 });
-    if (shi < tlo - margin || thi < slo - margin)
-      return false;
-  }
-  return true;
+  return SeparationAlong(q, n).mayMeet(e0, e1);
 }
 
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).

@@ -857,6 +857,7 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) con
     return Inf;
   ++RPrisms;
   const double nl = std::sqrt(n.squaredNorm());
+  const SeparationAlong apart(q, n);
   ++PatchStampNow;
   auto& patch = PatchFaces;
   patch.clear();
@@ -877,7 +878,7 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) con
     for (int e = 0; e < 3; ++e)
     {
       const Vec3 &e0 = InP[t[e]], &e1 = InP[t[(e + 1) % 3]], &apex = InP[t[(e + 2) % 3]];
-      if (!segmentMayMeetAlong(e0, e1, q, n))
+      if (!apart.mayMeet(e0, e1))
         continue;
       const int g = InAdj[f][e];
       if (g == Invalid)
