@@ -29,8 +29,11 @@
  * longest-edge bisection where the bound is too loose, and combined with the Lipschitz bound
  * d(x) <= d(p_i) + longest_edge / sqrt(3). A piece that straddles the common edge of two faces is cut
  * by a plane through that edge, and a piece that holds a vertex of the other surface by the planes
- * through the vertex's axis and its fan edges; each convex part is bounded by its own face as above,
- * so flat regions certify without refining to the size of delta. An operator is applied only if every triangle it creates
+ * through the vertex's axis and its fan edges; a remesh piece over a patch of several input faces is
+ * cut by the planes through the patch's edges along the piece's normal (the prism over each face),
+ * where the patch provably covers the piece seen along that normal. Each convex part is bounded by its
+ * own face as above, so flat and smooth regions certify without refining to the size of delta. An
+ * operator is applied only if every triangle it creates
  * and every input triangle whose certificate it invalidates is certified within delta. Certificates of
  * input faces remember their "witness" remesh faces; an operator re-examines exactly the input faces
  * whose witnesses it removes or changes (the local update of the paper). Rejection is always safe, so
