@@ -7,7 +7,9 @@
 #define ebrGeometry_h
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "ebrMesh.h"
 
@@ -349,7 +351,8 @@ inline double wedgeBound(const Vec3 q[3], const Vec3& o, const Vec3& n, const Ve
   for (int s = 0; s < k && b <= stop; ++s)
   {
     // q clipped by side(w[s]) >= 0 and side(w[s + 1]) <= 0, side(u)(x) = ((u - o) x (x - o)) . n
-    Vec3 poly[8], tmp[8];
+    // (room for 12: rounding can add corners beyond the 5 of exact arithmetic, see clipToPrism)
+    Vec3 poly[12], tmp[12];
     int np = 3;
     for (int j = 0; j < 3; ++j)
       poly[j] = q[j];
@@ -357,7 +360,7 @@ inline double wedgeBound(const Vec3 q[3], const Vec3& o, const Vec3& n, const Ve
     {
       const Vec3 axis = (cut == 0 ? w[s] : w[(s + 1) % k]) - o;
       const double sign = cut == 0 ? 1.0 : -1.0;
-      double val[8];
+      double val[12];
       for (int j = 0; j < np; ++j)
         val[j] = sign * axis.cross(poly[j] - o).dot(n);
       int nt = 0;
@@ -520,8 +523,10 @@ inline int fillFanGaps(const Vec3& o, const Vec3& n, Vec3* rays, int* cand, int 
 /**
  * The part of the triangle q whose lines along n meet the triangle (a, b, c): q clipped by the three
  * planes through the edges of (a, b, c) parallel to n (the prism over the triangle). poly gets the
- * convex polygon (at most 6 corners, room for 8); returns its number of corners, 0 when it is empty
- * or when (a, b, c) is edge-on to n.
+ * convex polygon (at most 6 corners in exact arithmetic; room for 16 needed); returns its number of
+ * corners, 0 when it is empty or when (a, b, c) is edge-on to n. (Rounding can make the sign pattern
+ * of a clip non-convex and add corners; a clip that could then overflow is skipped, which keeps a
+ * larger part: still bounded by the same convex function at its corners, so the bound stays valid.)
  */
 inline int clipToPrism(const Vec3 q[3], const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, Vec3* poly)
 {
@@ -530,20 +535,21 @@ inline int clipToPrism(const Vec3 q[3], const Vec3& a, const Vec3& b, const Vec3
     return 0;
   const double sign = orient > 0 ? 1.0 : -1.0;
   const Vec3 t[3] = { a, b, c };
-  Vec3 tmp[8];
+  Vec3 tmp[16];
   int np = 3;
   for (int j = 0; j < 3; ++j)
     poly[j] = q[j];
-  for (int e = 0; e < 3 && np > 0; ++e)
+  for (int e = 0; e < 3 && np > 0 && np <= 8; ++e)
   {
-    const Vec3 edge = t[(e + 1) % 3] - t[e];
-    double val[8];
+    // side of x: (edge x (x - t[e])) . n = (n x edge) . (x - t[e])
+    const Vec3 m = sign * n.cross(t[e == 2 ? 0 : e + 1] - t[e]);
+    double val[16];
     for (int j = 0; j < np; ++j)
-      val[j] = sign * edge.cross(poly[j] - t[e]).dot(n);
+      val[j] = m.dot(poly[j] - t[e]);
     int nt = 0;
     for (int j = 0; j < np; ++j)
     {
-      const int l = (j + 1) % np;
+      const int l = j + 1 == np ? 0 : j + 1;
       if (val[j] >= 0)
         tmp[nt++] = poly[j];
       if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
@@ -609,6 +615,73 @@ struct SeparationAlong
 inline bool segmentMayMeetAlong(const Vec3& e0, const Vec3& e1, const Vec3 q[3], const Vec3& n)
 {
   return SeparationAlong(q, n).mayMeet(e0, e1);
+}
+
+/**
+ * The patch of a prism bound (Remesher::prismBound): the faces of the mesh (P, T, adjacency Adj,
+ * Adj[f][e] the face across edge (T[f][e], T[f][e + 1]) or -1) that the piece q needs, seen along n
+ * (q's normal), grown from the `seeds` across every edge that may meet q (SeparationAlong). True
+ * when the patch provably covers q: every patch face is clear of edge-on, and every edge of a patch
+ * face that may meet q has a face across it lying on its other side, both sides' orientation tests
+ * clear of rounding (a margin of 1e-9 of the lengths they are products of). Then the parts of q over
+ * the patch faces (clipToPrism) cover q as soon as one of them is not empty (proof at prismBound).
+ * False on a boundary, a fold, an edge-on face or more than maxPatch faces. patch gets the faces;
+ * stamp (one entry per face) marks them with `now`, which must differ from every entry before.
+ */
+inline bool prismPatch(const Vec3 q[3], const Vec3& n, const std::vector<Vec3>& P,
+  const std::vector<std::array<int, 3>>& T, const std::vector<std::array<int, 3>>& Adj, const int* seeds,
+  int ns, int maxPatch, std::vector<int>& patch, std::vector<int>& stamp, int now)
+{
+  patch.clear();
+  const double nl = std::sqrt(n.squaredNorm());
+  if (!(nl > 0) || !std::isfinite(nl))
+    return false;
+  const SeparationAlong apart(q, n);
+  for (int j = 0; j < ns; ++j)
+    if (seeds[j] >= 0 && stamp[seeds[j]] != now)
+    {
+      stamp[seeds[j]] = now;
+      patch.push_back(seeds[j]);
+    }
+  // side of p from the edge (e0, e1) seen along n, 0 where rounding could decide it
+  auto side = [&](const Vec3& e0, const Vec3& e1, const Vec3& p) {
+    const Vec3 d = e1 - e0, u = p - e0;
+    const double v = d.cross(u).dot(n);
+    if (!(std::abs(v) > 1e-9 * d.norm() * u.norm() * nl))
+      return 0;
+    return v > 0 ? 1 : -1;
+  };
+  for (size_t i = 0; i < patch.size(); ++i)
+  {
+    const int f = patch[i];
+    const auto& t = T[f];
+    if (side(P[t[0]], P[t[1]], P[t[2]]) == 0)
+      return false; // edge-on
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[e == 2 ? 0 : e + 1], c = t[e == 0 ? 2 : e - 1];
+      if (!apart.mayMeet(P[a], P[b]))
+        continue;
+      const int g = Adj[f][e];
+      if (g < 0)
+        return false; // a boundary over q
+      const auto& tg = T[g];
+      int k = 0;
+      while (k < 2 && (tg[k] == a || tg[k] == b))
+        ++k;
+      const int s1 = side(P[a], P[b], P[c]), s2 = side(P[a], P[b], P[tg[k]]);
+      if (s1 == 0 || s2 == 0 || s1 == s2)
+        return false; // a fold seen along n, or too close to one to tell
+      if (stamp[g] != now)
+      {
+        if (static_cast<int>(patch.size()) >= maxPatch)
+          return false;
+        stamp[g] = now;
+        patch.push_back(g);
+      }
+    }
+  }
+  return true;
 }
 
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).

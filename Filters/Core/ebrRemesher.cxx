@@ -848,7 +848,11 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
 // patch with each face on the other side of the edge from the last, turning one way by whole
 // turns (its neighbourhood is covered). So q and U meet in a set both open and closed in q, which
 // is connected: all of q. The patch grows from the corners' closest faces across edges that may
-// meet q (at most MaxPatch faces). Returns Inf when it does not apply or its bound exceeds `stop`.
+// meet q (at most MaxPatch faces: ebrGeometry.h, prismPatch). Every sign test it relies on is clear
+// of rounding by a margin: the sides of each edge are tested with the lengths that edge and apex
+// give (a second reader showed that one test per face, at its first corner, let a needle face's
+// rounding hide a fold and certify 7e-9 where the distance is 0.4; TestCoreRemesh has the case).
+// Returns Inf when it does not apply or its bound exceeds `stop`.
 constexpr int MaxPatch = 48;
 double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) const
 {
@@ -856,56 +860,21 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) con
   if (!(n.squaredNorm() > 0) || !std::isfinite(n.squaredNorm()))
     return Inf;
   ++RPrisms;
-  const double nl = std::sqrt(n.squaredNorm());
-  const SeparationAlong apart(q, n);
-  ++PatchStampNow;
-  auto& patch = PatchFaces;
-  patch.clear();
-  for (int j = 0; j < 3; ++j)
-    if (ci[j].F != Invalid && PatchStamp[ci[j].F] != PatchStampNow)
-    {
-      PatchStamp[ci[j].F] = PatchStampNow;
-      patch.push_back(ci[j].F);
-    }
-  for (size_t i = 0; i < patch.size(); ++i)
+  if (PatchStampNow == std::numeric_limits<int>::max())
   {
-    const int f = patch[i];
-    const auto& t = InT[f];
-    const Vec3 &A = InP[t[0]], &B = InP[t[1]], &C = InP[t[2]];
-    // (not edge-on, with a margin that rounding cannot cross)
-    if (!(std::abs((B - A).cross(C - A).dot(n)) > 1e-9 * (B - A).norm() * (C - A).norm() * nl))
-      return Inf;
-    for (int e = 0; e < 3; ++e)
-    {
-      const Vec3 &e0 = InP[t[e]], &e1 = InP[t[(e + 1) % 3]], &apex = InP[t[(e + 2) % 3]];
-      if (!apart.mayMeet(e0, e1))
-        continue;
-      const int g = InAdj[f][e];
-      if (g == Invalid)
-        return Inf; // an input boundary over q
-      const auto& tg = InT[g];
-      int k = 0;
-      while (k < 2 && (tg[k] == t[e] || tg[k] == t[(e + 1) % 3]))
-        ++k;
-      const Vec3 d = e1 - e0;
-      const double s1 = d.cross(apex - e0).dot(n), s2 = d.cross(InP[tg[k]] - e0).dot(n);
-      if (!((s1 > 0 && s2 < 0) || (s1 < 0 && s2 > 0)))
-        return Inf; // a fold seen along n (g's own test keeps s2 clear of rounding)
-      if (PatchStamp[g] != PatchStampNow)
-      {
-        if (static_cast<int>(patch.size()) >= MaxPatch)
-          return Inf;
-        PatchStamp[g] = PatchStampNow;
-        patch.push_back(g);
-      }
-    }
+    std::fill(PatchStamp.begin(), PatchStamp.end(), 0);
+    PatchStampNow = 0;
   }
+  const int seeds[3] = { ci[0].F, ci[1].F, ci[2].F };
+  auto& patch = PatchFaces;
+  if (!prismPatch(q, n, InP, InT, InAdj, seeds, 3, MaxPatch, patch, PatchStamp, ++PatchStampNow))
+    return Inf;
   double b = 0;
   bool any = false;
   for (int f : patch)
   {
     const auto& t = InT[f];
-    Vec3 poly[8];
+    Vec3 poly[16];
     const int np = clipToPrism(q, InP[t[0]], InP[t[1]], InP[t[2]], n, poly);
     any = any || np > 0;
     for (int j = 0; j < np; ++j)

@@ -443,7 +443,7 @@ TEST_CASE(PrismPartsCoverAPieceOverAHeightField)
     double b = 0;
     for (const auto& t : T)
     {
-      Vec3 poly[8];
+      Vec3 poly[16];
       const int np = ebr::clipToPrism(q, P[t[0]], P[t[1]], P[t[2]], n, poly);
       CHECK(np <= 6);
       for (int j = 0; j < np; ++j)
@@ -492,8 +492,225 @@ TEST_CASE(PrismPartsCoverAPieceOverAHeightField)
   CHECK(!ebr::segmentMayMeetAlong(Vec3(1, 1, 5), Vec3(2, 0.5, -5), q, up));
   CHECK(ebr::segmentMayMeetAlong(Vec3(-1, 0.2, 5), Vec3(2, 0.2, -5), q, up));
   // edge-on triangle: no part
-  Vec3 poly[8];
+  Vec3 poly[16];
   CHECK(ebr::clipToPrism(q, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1), up, poly) == 0);
+}
+
+namespace
+{
+std::vector<std::array<int, 3>> adjacency(const std::vector<std::array<int, 3>>& T)
+{
+  std::vector<std::array<int, 3>> adj(T.size(), { -1, -1, -1 });
+  for (size_t f = 0; f < T.size(); ++f)
+    for (size_t g = 0; g < T.size(); ++g)
+      for (int e = 0; e < 3 && g != f; ++e)
+        for (int k = 0; k < 3; ++k)
+        {
+          const int a = T[f][e], b = T[f][(e + 1) % 3], c = T[g][k], d = T[g][(k + 1) % 3];
+          if ((a == c && b == d) || (a == d && b == c))
+            adj[f][e] = static_cast<int>(g);
+        }
+  return adj;
+}
+
+// The prism bound as the remesher computes it (prismPatch, then the parts), or -1 when it refuses.
+double prismBoundOf(const Vec3 q[3], const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
+  const int* seeds, int ns)
+{
+  const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
+  std::vector<int> patch, stamp(T.size(), 0);
+  if (!ebr::prismPatch(q, n, P, T, adjacency(T), seeds, ns, 48, patch, stamp, 1))
+    return -1;
+  double b = 0;
+  bool any = false;
+  for (int f : patch)
+  {
+    Vec3 poly[16];
+    const int np = ebr::clipToPrism(q, P[T[f][0]], P[T[f][1]], P[T[f][2]], n, poly);
+    any = any || np > 0;
+    for (int j = 0; j < np; ++j)
+      b = std::max(b, triDist(poly[j], P[T[f][0]], P[T[f][1]], P[T[f][2]]));
+  }
+  return any ? b : -1;
+}
+
+double sampledMax(const Vec3 q[3], const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T)
+{
+  double seen = 0;
+  const int ns = 40;
+  for (int i = 0; i <= ns; ++i)
+    for (int j = 0; i + j <= ns; ++j)
+    {
+      const Vec3 x = (1 - (i + j) / double(ns)) * q[0] + (i / double(ns)) * q[1] + (j / double(ns)) * q[2];
+      seen = std::max(seen, distToMesh(x, P, T));
+    }
+  return seen;
+}
+} // namespace
+
+TEST_CASE(PrismPatchRefusesFoldsBoundariesAndRounding)
+{
+  // 1. A second reader's case: two needle faces, almost vertical seen along the piece's normal,
+  // lean back over their neighbours (true folds, 0.4 away from the piece) while rounding at their
+  // first corner says they do not; the faces list the shared edges in the same direction. The
+  // patch test must refuse it (it used to certify 7e-9).
+  const std::vector<Vec3> P = {
+    { 0x1.6030566e78ae7p-1, -0x1.29cf6c608ccfcp-1, 0x1.bc9838888ba92p-2 },
+    { -0x1.6030566e78ae7p-1, 0x1.29cf6c608ccfcp-1, -0x1.bc9838888ba92p-2 },
+    { -0x1.d46f3de572b56p+0, 0x1.1986f7e82ed53p+2, 0x1.1959399259d2ep+3 },
+    { -0x1.6030563222ecep-1, 0x1.29cf6c9b53315p-1, -0x1.bc9838aa3e731p-2 },
+    { -0x1.e60b4237c58aep+0, 0x1.1d3ff60fca316p+2, 0x1.17f58c9852fccp+3 },
+    { 0x1.ab236a932edffp-1, -0x1.ddfcd7d66d583p-1, -0x1.13a85ad9a1f7ep-2 },
+    { -0x1.153d4249c27cfp-1, 0x1.d68803aab11d4p-3, -0x1.233632faae528p+0 },
+    { 0x1.f9e8c7f7cdce3p+0, -0x1.300ca556eae64p+2, -0x1.2fdb3e2d6b3ffp+3 },
+    { -0x1.153d420d6cbb6p-1, 0x1.d6880495caa33p-3, -0x1.233633031b05p+0 },
+    { 0x1.e84cc3a57af8bp+0, -0x1.2c53a72f4f8a1p+2, -0x1.313eeb2772161p+3 } };
+  const std::vector<std::array<int, 3>> T = { { 0, 1, 2 }, { 1, 3, 0 }, { 3, 0, 4 }, { 5, 6, 7 },
+    { 6, 8, 5 }, { 8, 5, 9 } };
+  const Vec3 q[3] = { { 0x1.49a1482562656p-3, 0x1.3144408c490aap-3, 0x1.18a7351fbfb77p+0 },
+    { -0x1.0dc8046520152p-1, 0x1.76207c839f126p-1, 0x1.53024dfb399a6p-1 },
+    { 0x1.76bf64b78ef78p-3, -0x1.c2718ca6b1551p-2, -0x1.c2285c1d5c84ap-1 } };
+  const int seeds[3] = { 0, 0, 3 };
+  CHECK(sampledMax(q, P, T) > 0.39);
+  CHECK(prismBoundOf(q, P, T, seeds, 3) < 0);
+
+  // 2. Random grids with folds (a vertex pushed past its neighbours), holes, faces listed in either
+  // orientation and tilted pieces: whenever the patch test accepts, the parts' bound must be at
+  // least what dense sampling sees.
+  unsigned s = 4242;
+  auto rnd = [&]() {
+    s = s * 1103515245u + 12345u;
+    return ((s >> 8) & 0xFFFF) / 65535.0;
+  };
+  int accepted = 0, refused = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const int g = 5;
+    std::vector<Vec3> G;
+    for (int j = 0; j <= g; ++j)
+      for (int i = 0; i <= g; ++i)
+        G.emplace_back(i + 0.3 * (rnd() - 0.5), j + 0.3 * (rnd() - 0.5), 0.5 * (rnd() - 0.5));
+    if (trial % 2 == 0) // a fold: an interior vertex pushed past a neighbour
+    {
+      const int v = (1 + static_cast<int>(rnd() * (g - 1))) * (g + 1) + 1 + static_cast<int>(rnd() * (g - 1));
+      G[v] += Vec3(1.6 * (rnd() - 0.5) * 2, 1.6 * (rnd() - 0.5) * 2, 0.5 * (rnd() - 0.5));
+    }
+    std::vector<std::array<int, 3>> TT;
+    for (int j = 0; j < g; ++j)
+      for (int i = 0; i < g; ++i)
+      {
+        const int a = j * (g + 1) + i, b = a + 1, c = a + g + 1, d = c + 1;
+        std::array<int, 3> t1 = { a, b, d }, t2 = { a, d, c };
+        if (rnd() < 0.3)
+          std::swap(t1[1], t1[2]);
+        if (rnd() < 0.3)
+          std::swap(t2[1], t2[2]);
+        if (trial % 3 != 1 || rnd() > 0.05)
+          TT.push_back(t1);
+        if (trial % 3 != 1 || rnd() > 0.05)
+          TT.push_back(t2);
+      }
+    Vec3 qq[3];
+    for (auto& x : qq)
+      x = Vec3(1 + 3 * rnd(), 1 + 3 * rnd(), 0.3 * (rnd() - 0.5));
+    const Vec3 n = (qq[1] - qq[0]).cross(qq[2] - qq[0]);
+    if (n.norm() < 0.3)
+      continue;
+    // seeds: the faces closest to the corners, by brute force
+    int sd[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      double best = 1e300;
+      sd[j] = -1;
+      for (size_t f = 0; f < TT.size(); ++f)
+      {
+        const double d = triDist(qq[j], G[TT[f][0]], G[TT[f][1]], G[TT[f][2]]);
+        if (d < best)
+        {
+          best = d;
+          sd[j] = static_cast<int>(f);
+        }
+      }
+    }
+    const double b = prismBoundOf(qq, G, TT, sd, 3);
+    if (b < 0)
+    {
+      ++refused;
+      continue;
+    }
+    ++accepted;
+    const double seen = sampledMax(qq, G, TT);
+    CHECK_MSG(seen <= b + 1e-12, std::to_string(seen) + " > " + std::to_string(b) + " in trial " + std::to_string(trial));
+  }
+  CHECK(accepted > 40);
+  CHECK(refused > 40);
+
+  // 3. Overhangs: a profile in the xz-plane extruded along y, whose x goes back now and then (the
+  // surface folds over itself, as in case 1, and leaves part of a piece below it uncovered seen
+  // along the normal), faces in random orientation. Accepting a fold there is what the bound's
+  // dense-sampling check catches.
+  int folds = 0, acceptedOver = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    std::vector<Vec3> G;
+    const int np = 7, ny = 4;
+    double x = -2, z = 0;
+    bool fold = false;
+    std::vector<std::pair<double, double>> prof;
+    for (int i = 0; i < np; ++i)
+    {
+      prof.emplace_back(x, z);
+      const double dx = rnd() < 0.25 ? -0.8 * rnd() : 0.3 + rnd();
+      fold = fold || dx < 0;
+      x += dx;
+      z += 0.6 * (rnd() - 0.3);
+    }
+    folds += fold;
+    for (int j = 0; j <= ny; ++j)
+      for (const auto& pz : prof)
+        G.emplace_back(pz.first, -2 + 4.0 * j / ny, pz.second);
+    std::vector<std::array<int, 3>> TT;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i + 1 < np; ++i)
+      {
+        const int a = j * np + i, b = a + 1, c = a + np, d = c + 1;
+        std::array<int, 3> t1 = { a, b, d }, t2 = { a, d, c };
+        if (rnd() < 0.5)
+          std::swap(t1[1], t1[2]);
+        if (rnd() < 0.5)
+          std::swap(t2[1], t2[2]);
+        TT.push_back(t1);
+        TT.push_back(t2);
+      }
+    Vec3 qq[3];
+    for (auto& y : qq)
+      y = Vec3(-1 + 3 * rnd(), -1 + 2 * rnd(), 0.4 * (rnd() - 0.5));
+    if ((qq[1] - qq[0]).cross(qq[2] - qq[0]).norm() < 0.2)
+      continue;
+    int sd[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      double best = 1e300;
+      sd[j] = -1;
+      for (size_t f = 0; f < TT.size(); ++f)
+      {
+        const double d = triDist(qq[j], G[TT[f][0]], G[TT[f][1]], G[TT[f][2]]);
+        if (d < best)
+        {
+          best = d;
+          sd[j] = static_cast<int>(f);
+        }
+      }
+    }
+    const double b = prismBoundOf(qq, G, TT, sd, 3);
+    if (b < 0)
+      continue;
+    acceptedOver += fold;
+    const double seen = sampledMax(qq, G, TT);
+    CHECK_MSG(seen <= b + 1e-12, std::to_string(seen) + " > " + std::to_string(b) + " in overhang trial " + std::to_string(trial));
+  }
+  CHECK(folds > 200);
+  CHECK(acceptedOver > 20); // (a fold away from the piece does not matter)
 }
 
 TEST_CASE(TinyBoundOnFlatFacesIsCertifiedWithoutRefiningToIt)
