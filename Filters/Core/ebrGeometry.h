@@ -330,6 +330,25 @@ inline double cutBound(const Vec3 q[3], const double r1[3], const double r2[3], 
 }
 
 /**
+ * One Sutherland-Hodgman clip of the polygon poly (np corners) to the side val >= 0, val[j] the side
+ * value of corner j: the kept corners and the crossings, in order, into out. Returns their number
+ * (np + 1 at most for a convex polygon in exact arithmetic, 2 np whatever the signs).
+ */
+inline int clipToSide(const Vec3* poly, int np, const double* val, Vec3* out)
+{
+  int nt = 0;
+  for (int j = 0; j < np; ++j)
+  {
+    const int l = j + 1 == np ? 0 : j + 1;
+    if (val[j] >= 0)
+      out[nt++] = poly[j];
+    if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
+      out[nt++] = poly[j] + (val[j] / (val[j] - val[l])) * (poly[l] - poly[j]);
+  }
+  return nt;
+}
+
+/**
  * Upper bound of the distance from the triangle q to a fan of triangles around the point o, from a
  * partition of space into wedges around the axis (o, n): wedge s lies between the half-planes from
  * the axis through w[s] and through w[(s + 1) % k], and its part of q is bounded by f(s, x), a
@@ -363,16 +382,7 @@ inline double wedgeBound(const Vec3 q[3], const Vec3& o, const Vec3& n, const Ve
       double val[12];
       for (int j = 0; j < np; ++j)
         val[j] = sign * axis.cross(poly[j] - o).dot(n);
-      int nt = 0;
-      for (int j = 0; j < np; ++j)
-      {
-        const int l = (j + 1) % np;
-        if (val[j] >= 0)
-          tmp[nt++] = poly[j];
-        if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
-          tmp[nt++] = poly[j] + (val[j] / (val[j] - val[l])) * (poly[l] - poly[j]);
-      }
-      np = nt;
+      np = clipToSide(poly, np, val, tmp);
       for (int j = 0; j < np; ++j)
         poly[j] = tmp[j];
     }
@@ -546,16 +556,7 @@ inline int clipToPrism(const Vec3 q[3], const Vec3& a, const Vec3& b, const Vec3
     double val[16];
     for (int j = 0; j < np; ++j)
       val[j] = m.dot(poly[j] - t[e]);
-    int nt = 0;
-    for (int j = 0; j < np; ++j)
-    {
-      const int l = j + 1 == np ? 0 : j + 1;
-      if (val[j] >= 0)
-        tmp[nt++] = poly[j];
-      if ((val[j] > 0 && val[l] < 0) || (val[j] < 0 && val[l] > 0))
-        tmp[nt++] = poly[j] + (val[j] / (val[j] - val[l])) * (poly[l] - poly[j]);
-    }
-    np = nt;
+    np = clipToSide(poly, np, val, tmp);
     for (int j = 0; j < np; ++j)
       poly[j] = tmp[j];
   }

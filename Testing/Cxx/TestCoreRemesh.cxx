@@ -534,6 +534,27 @@ double prismBoundOf(const Vec3 q[3], const std::vector<Vec3>& P, const std::vect
   return any ? b : -1;
 }
 
+// The same, grown from the faces closest to q's corners (by brute force), as the remesher seeds it.
+double prismBoundFromClosest(const Vec3 q[3], const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T)
+{
+  int seeds[3];
+  for (int j = 0; j < 3; ++j)
+  {
+    double best = 1e300;
+    seeds[j] = -1;
+    for (size_t f = 0; f < T.size(); ++f)
+    {
+      const double d = triDist(q[j], P[T[f][0]], P[T[f][1]], P[T[f][2]]);
+      if (d < best)
+      {
+        best = d;
+        seeds[j] = static_cast<int>(f);
+      }
+    }
+  }
+  return prismBoundOf(q, P, T, seeds, 3);
+}
+
 double sampledMax(const Vec3 q[3], const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T)
 {
   double seen = 0;
@@ -616,23 +637,7 @@ TEST_CASE(PrismPatchRefusesFoldsBoundariesAndRounding)
     const Vec3 n = (qq[1] - qq[0]).cross(qq[2] - qq[0]);
     if (n.norm() < 0.3)
       continue;
-    // seeds: the faces closest to the corners, by brute force
-    int sd[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      double best = 1e300;
-      sd[j] = -1;
-      for (size_t f = 0; f < TT.size(); ++f)
-      {
-        const double d = triDist(qq[j], G[TT[f][0]], G[TT[f][1]], G[TT[f][2]]);
-        if (d < best)
-        {
-          best = d;
-          sd[j] = static_cast<int>(f);
-        }
-      }
-    }
-    const double b = prismBoundOf(qq, G, TT, sd, 3);
+    const double b = prismBoundFromClosest(qq, G, TT);
     if (b < 0)
     {
       ++refused;
@@ -687,22 +692,7 @@ TEST_CASE(PrismPatchRefusesFoldsBoundariesAndRounding)
       y = Vec3(-1 + 3 * rnd(), -1 + 2 * rnd(), 0.4 * (rnd() - 0.5));
     if ((qq[1] - qq[0]).cross(qq[2] - qq[0]).norm() < 0.2)
       continue;
-    int sd[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      double best = 1e300;
-      sd[j] = -1;
-      for (size_t f = 0; f < TT.size(); ++f)
-      {
-        const double d = triDist(qq[j], G[TT[f][0]], G[TT[f][1]], G[TT[f][2]]);
-        if (d < best)
-        {
-          best = d;
-          sd[j] = static_cast<int>(f);
-        }
-      }
-    }
-    const double b = prismBoundOf(qq, G, TT, sd, 3);
+    const double b = prismBoundFromClosest(qq, G, TT);
     if (b < 0)
       continue;
     acceptedOver += fold;
