@@ -64,7 +64,7 @@ public:
     // inserts every cell of its bins with a linear uniqueness check. Measured against the default
     // of 10 cells per bin: the same outputs and memory, 8-15% less time on the elephant, the lion
     // head and the bunny.
-    this->Locator->SetNumberOfCellsPerNode(2);
+    this->Locator->SetNumberOfCellsPerNode(1);
     this->Locator->BuildLocator();
   }
   void closest(const ebr::Vec3& p, int& triangle, double& dist2) const override

@@ -408,7 +408,9 @@ private:
   int TestStampNow = 0;
 
   // scratch
-  mutable std::vector<int> TmpFaces, TmpOut, NearIds;
+  mutable std::vector<int> TmpFaces, TmpOut, NearIds, ScreenStamp, CertWit;
+  int ScreenStampNow = 0;
+  std::vector<Cand> CertBase, CertAll; // certifyInputFaces' candidate lists, kept between calls
 };
 
 // ================================================================================================
@@ -1499,14 +1501,35 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   };
   // Screening: a point of a new triangle farther than delta from the input disproves the proposal.
   // Centroids and edge midpoints find most violations before any certificate is refined.
+  // An edge away from the moved vertex is an edge of a face the proposal replaces, whose
+  // certificate already bounds it; an edge at the moved vertex is tested once, though two new
+  // triangles share it. (Every proposal with a moved vertex, a collapse or a relocation, makes only
+  // triangles at that vertex.)
+  ++ScreenStampNow;
+  if (static_cast<int>(ScreenStamp.size()) < M.vertexCapacity())
+    ScreenStamp.resize(M.vertexCapacity(), 0);
   for (const auto& t : p.Tris)
   {
     const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c3 = pos(p, t.V[2]);
     const int ha = info(t.V[0]).F, hb = info(t.V[1]).F, hc = info(t.V[2]).F;
     // (exact where a local answer would reject: local-only screening was measured to reject enough
     // good collapses to cost 45% more vertices on the lion head)
-    if (queryNear((a + b + c3) / 3.0, ha, hb, hc).D > Delta || queryNear(0.5 * (a + b), ha, hb).D > Delta ||
-      queryNear(0.5 * (b + c3), hb, hc).D > Delta || queryNear(0.5 * (c3 + a), hc, ha).D > Delta)
+    bool far = queryNear((a + b + c3) / 3.0, ha, hb, hc).D > Delta;
+    for (int k = 0; k < 3 && !far; ++k)
+    {
+      const int u = t.V[k], w = t.V[(k + 1) % 3];
+      if (p.Moved != Invalid)
+      {
+        if (u != p.Moved && w != p.Moved)
+          continue;
+        const int other = u == p.Moved ? w : u;
+        if (ScreenStamp[other] == ScreenStampNow)
+          continue;
+        ScreenStamp[other] = ScreenStampNow;
+      }
+      far = queryNear(0.5 * (pos(p, u) + pos(p, w)), info(u).F, info(w).F).D > Delta;
+    }
+    if (far)
     {
       ++FailScreen;
       lap(2);
@@ -1564,7 +1587,8 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
 {
   std::sort(c.Affected.begin(), c.Affected.end());
   // candidates: the new triangles and the unchanged faces around the patch
-  std::vector<Cand> base;
+  std::vector<Cand>& base = CertBase;
+  base.clear();
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
     const auto& t = p.Tris[k];
@@ -1577,8 +1601,8 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
   for (const auto& t : p.Tris)
     for (int v : t.V)
       addFacesAround(v, ringStamp, base);
-  std::vector<Cand> all;
-  std::vector<int> wit;
+  std::vector<Cand>& all = CertAll;
+  std::vector<int>& wit = CertWit;
   bool allReady = false;
   for (int t : c.Affected)
   {
@@ -1821,12 +1845,20 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
   Proposal p;
   Certificate c;
   // quality constraint of a collapse proposal
+  double oldMin = -1; // (computed when first needed)
   auto qualityOk = [&](const Proposal& prop, int hh) {
     double newMin;
     if (!checkGeometry(prop, newMin))
       return false;
     if (simplifying)
-      return newMin >= std::min(Opt.simplificationAngleGuard, oldMinAngle(prop));
+    {
+      // newMin >= min(guard, old min angle); every try of this edge replaces the same faces
+      if (newMin >= Opt.simplificationAngleGuard)
+        return true;
+      if (!(oldMin >= 0))
+        oldMin = oldMinAngle(prop);
+      return newMin >= oldMin;
+    }
     double need = alpha;
     const int a = M.from(hh), b = M.to(hh);
     if (protectedBySplit(a) || protectedBySplit(b))
