@@ -63,7 +63,8 @@ public:
     // Small bins: the candidate query (FindCellsWithinBounds, a box of the size of the bound)
     // inserts every cell of its bins with a linear uniqueness check. Measured against the default
     // of 10 cells per bin: the same outputs and memory, 8-15% less time on the elephant, the lion
-    // head and the bunny.
+    // head and the bunny; one cell per bin instead of two: the same outputs, a third fewer
+    // instructions in that query (callgrind, elephant).
     this->Locator->SetNumberOfCellsPerNode(1);
     this->Locator->BuildLocator();
   }

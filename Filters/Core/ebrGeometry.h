@@ -645,25 +645,32 @@ inline bool prismPatch(const Vec3 q[3], const Vec3& n, const std::vector<Vec3>& 
       patch.push_back(seeds[j]);
     }
   // side of p from the edge (e0, e1) seen along n, 0 where rounding could decide it
+  // (|v| > 1e-9 |d| |u| |n|, squared)
+  const double nl2 = nl * nl;
   auto side = [&](const Vec3& e0, const Vec3& e1, const Vec3& p) {
     const Vec3 d = e1 - e0, u = p - e0;
     const double v = d.cross(u).dot(n);
-    if (!(std::abs(v) > 1e-9 * d.norm() * u.norm() * nl))
+    if (!(v * v > 1e-18 * d.squaredNorm() * u.squaredNorm() * nl2))
       return 0;
     return v > 0 ? 1 : -1;
   };
+  // stamp: now for a face in the patch, -now once its edges are checked (a shared edge is checked
+  // once, from the face that comes first: the test is the same from both sides)
   for (size_t i = 0; i < patch.size(); ++i)
   {
     const int f = patch[i];
     const auto& t = T[f];
+    stamp[f] = -now;
     if (side(P[t[0]], P[t[1]], P[t[2]]) == 0)
       return false; // edge-on
     for (int e = 0; e < 3; ++e)
     {
+      const int g = Adj[f][e];
+      if (g >= 0 && stamp[g] == -now)
+        continue;
       const int a = t[e], b = t[e == 2 ? 0 : e + 1], c = t[e == 0 ? 2 : e - 1];
       if (!apart.mayMeet(P[a], P[b]))
         continue;
-      const int g = Adj[f][e];
       if (g < 0)
         return false; // a boundary over q
       const auto& tg = T[g];
@@ -673,7 +680,7 @@ inline bool prismPatch(const Vec3 q[3], const Vec3& n, const std::vector<Vec3>& 
       const int s1 = side(P[a], P[b], P[c]), s2 = side(P[a], P[b], P[tg[k]]);
       if (s1 == 0 || s2 == 0 || s1 == s2)
         return false; // a fold seen along n, or too close to one to tell
-      if (stamp[g] != now)
+      if (stamp[g] != now && stamp[g] != -now)
       {
         if (static_cast<int>(patch.size()) >= maxPatch)
           return false;
