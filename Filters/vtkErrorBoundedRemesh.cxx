@@ -61,11 +61,35 @@ public:
   {
     this->Locator->SetDataSet(surface);
     // Small bins: the candidate query (FindCellsWithinBounds, a box of the size of the bound)
-    // inserts every cell of its bins with a linear uniqueness check. Measured against the default
-    // of 10 cells per bin: the same outputs and memory, 8-15% less time on the elephant, the lion
-    // head and the bunny; one cell per bin instead of two: the same outputs, a third fewer
-    // instructions in that query (callgrind, elephant).
+    // inserts every cell of its bins with a linear uniqueness check, so fewer cells per bin make it
+    // cheaper. Measured on the elephant and the bunny (same outputs): the default of 10 cells per
+    // bin -> 2 was 8-15% less time; 2 -> 1 a third fewer instructions in that query; 1 -> 4 bins per
+    // cell (set here, the divisions in proportion to the extents like the automatic ones, at most
+    // 4 bins per cell in all) another 3% of the whole run (callgrind).
     this->Locator->SetNumberOfCellsPerNode(1);
+    double b[6];
+    surface->GetBounds(b);
+    const double ext[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
+    const double big = std::max({ ext[0], ext[1], ext[2] });
+    const double cells = static_cast<double>(surface->GetNumberOfCells());
+    if (big > 0 && std::isfinite(big) && cells > 0)
+    {
+      const double maxBins = 4.0 * cells;
+      double e[3], vol = 1;
+      for (int i = 0; i < 3; ++i)
+        vol *= (e[i] = std::max(ext[i], 1e-3 * big)); // (a flat axis gets few divisions)
+      double d[3];
+      for (int i = 0; i < 3; ++i)
+        d[i] = std::max(1.0, std::ceil(ext[i] / std::cbrt(vol / maxBins)));
+      while (d[0] * d[1] * d[2] > maxBins && std::max({ d[0], d[1], d[2] }) > 1)
+      {
+        const int i = d[0] >= d[1] && d[0] >= d[2] ? 0 : (d[1] >= d[2] ? 1 : 2);
+        d[i] = std::max(1.0, std::floor(0.9 * d[i]));
+      }
+      int div[3] = { static_cast<int>(d[0]), static_cast<int>(d[1]), static_cast<int>(d[2]) };
+      this->Locator->AutomaticOff();
+      this->Locator->SetDivisions(div);
+    }
     this->Locator->BuildLocator();
   }
   void closest(const ebr::Vec3& p, int& triangle, double& dist2) const override
