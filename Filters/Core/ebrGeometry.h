@@ -627,7 +627,8 @@ inline bool segmentMayMeetAlong(const Vec3& e0, const Vec3& e1, const Vec3 q[3],
  * clear of rounding (a margin of 1e-9 of the lengths they are products of). Then the parts of q over
  * the patch faces (clipToPrism) cover q as soon as one of them is not empty (proof at prismBound).
  * False on a boundary, a fold, an edge-on face or more than maxPatch faces. patch gets the faces;
- * stamp (one entry per face) marks them with `now`, which must differ from every entry before.
+ * stamp (one entry per face) marks them with `now` or -now; now > 0, and neither now nor -now may
+ * be an entry before (a caller counting now up from 1, entries 0 or +-earlier counts, is fine).
  */
 inline bool prismPatch(const Vec3 q[3], const Vec3& n, const std::vector<Vec3>& P,
   const std::vector<std::array<int, 3>>& T, const std::vector<std::array<int, 3>>& Adj, const int* seeds,
@@ -644,18 +645,22 @@ inline bool prismPatch(const Vec3 q[3], const Vec3& n, const std::vector<Vec3>& 
       stamp[seeds[j]] = now;
       patch.push_back(seeds[j]);
     }
-  // side of p from the edge (e0, e1) seen along n, 0 where rounding could decide it
-  // (|v| > 1e-9 |d| |u| |n|, squared)
+  // side of p from the edge (e0, e1) seen along n, 0 where rounding could decide it:
+  // |v| > 1e-9 |d| |u| |n|, compared squared; a margin that underflows to 0 (tiny faces under a
+  // large q: a second reader's case) refuses, as the sign would be rounding noise
   const double nl2 = nl * nl;
   auto side = [&](const Vec3& e0, const Vec3& e1, const Vec3& p) {
     const Vec3 d = e1 - e0, u = p - e0;
     const double v = d.cross(u).dot(n);
-    if (!(v * v > 1e-18 * d.squaredNorm() * u.squaredNorm() * nl2))
+    const double margin2 = 1e-18 * d.squaredNorm() * u.squaredNorm() * nl2;
+    if (!(margin2 > 0) || !(v * v > margin2))
       return 0;
     return v > 0 ? 1 : -1;
   };
-  // stamp: now for a face in the patch, -now once its edges are checked (a shared edge is checked
-  // once, from the face that comes first: the test is the same from both sides)
+  // stamp (now > 0): now for a face taken into the patch, -now once its edges are checked. An edge
+  // shared by two patch faces is checked once, from the face checked first. From the other face the
+  // test would read the edge the other way round (other rounding, the margin at the other end), but
+  // either test alone certifies the signs of the same two exact quantities.
   for (size_t i = 0; i < patch.size(); ++i)
   {
     const int f = patch[i];

@@ -671,7 +671,8 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
             continue; // (its bounding sphere is farther than the best so far)
           int ft;
           const double d = eval(g, ft);
-          if (d < r.D)
+          // (ties to the smaller id: the locator's order of candidates depends on its bins)
+          if (d < r.D || (d == r.D && g < r.F))
           {
             r.D = d;
             r.F = g;

@@ -595,6 +595,21 @@ TEST_CASE(PrismPatchRefusesFoldsBoundariesAndRounding)
   CHECK(sampledMax(q, P, T) > 0.39);
   CHECK(prismBoundOf(q, P, T, seeds, 3) < 0);
 
+  // 1b. Another second reader's case: a closed tetrahedron 1e-78 across, edge-on seen along the
+  // normal of a piece 1e10 across. Compared squared, the side margin (1e-9 of |d| |u| |n|)
+  // underflowed to 0 and rounding noise gave the signs: the patch was accepted and certified 1.65e10
+  // where the piece's corners are 2.1e10 away. It must be refused.
+  {
+    const std::vector<Vec3> Pt = { { -0x1.86d495b47388fp-261, 0x1.1da02aa21e61cp-262, 0x1.0a7c2a4de4615p-260 },
+      { -0x1.111df955f912bp-260, 0x1.917fee3c21f72p-262, 0x1.d28f25a588a59p-261 },
+      { 0x1.b047a4425a603p-260, -0x1.418f72e67305ap-261, 0x1.72af3694956ffp-262 },
+      { 0x1.29b285239aaeap-263, -0x1.e4b72413f29ebp-265, 0x1.43f3841c04409p-260 } };
+    const std::vector<std::array<int, 3>> Tt = { { 0, 1, 2 }, { 0, 3, 1 }, { 1, 3, 2 }, { 0, 2, 3 } };
+    const Vec3 qt[3] = { { -1e10, -1e10, 3e9 }, { 2e10, -5e9, -1e9 }, { -5e9, 2e10, 4e9 } };
+    const int seed[1] = { 0 };
+    CHECK(prismBoundOf(qt, Pt, Tt, seed, 1) < 0);
+  }
+
   // 2. Random grids with folds (a vertex pushed past its neighbours), holes, faces listed in either
   // orientation and tilted pieces: whenever the patch test accepts, the parts' bound must be at
   // least what dense sampling sees.
