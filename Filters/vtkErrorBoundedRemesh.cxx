@@ -75,9 +75,9 @@ public:
     if (big > 0 && std::isfinite(big) && cells > 0)
     {
       const double maxBins = 4.0 * cells;
-      double e[3], vol = 1;
+      double vol = 1; // (of a box at least 1e-3 of its longest side thick: a flat axis gets one division)
       for (int i = 0; i < 3; ++i)
-        vol *= (e[i] = std::max(ext[i], 1e-3 * big)); // (a flat axis gets few divisions)
+        vol *= std::max(ext[i], 1e-3 * big);
       double d[3];
       for (int i = 0; i < 3; ++i)
         d[i] = std::max(1.0, std::ceil(ext[i] / std::cbrt(vol / maxBins)));
