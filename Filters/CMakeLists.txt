@@ -16,3 +16,8 @@ vtk_module_include(ErrorBoundedRemesh::Filters
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(ErrorBoundedRemesh::Filters
   PRIVATE Eigen3::Eigen)
+# Only the filter class is the library's interface (its export macro): the core's symbols stay
+# internal, so its calls between inline helpers bind directly instead of through the PLT.
+vtk_module_set_properties(ErrorBoundedRemesh::Filters
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN 1)

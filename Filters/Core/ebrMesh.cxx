@@ -411,18 +411,6 @@ int Mesh::newFace()
 }
 
 // ------------------------------------------------------------------------------------------------
-std::array<int, 3> Mesh::faceHalfedges(int f) const
-{
-  int h = FHalfedge[f];
-  return { h, HNext[h], HNext[HNext[h]] };
-}
-
-std::array<int, 3> Mesh::faceVertices(int f) const
-{
-  int h = FHalfedge[f];
-  return { HTo[HPrev[h]], HTo[h], HTo[HNext[h]] };
-}
-
 int Mesh::valence(int v) const
 {
   int h = VOut[v];

@@ -91,8 +91,16 @@ public:
   bool isIsolated(int v) const { return VOut[v] == Invalid; }
   /// Next outgoing halfedge around from(h); cycles through all of them, the boundary one included.
   int rotate(int h) const { return HPrev[h] ^ 1; }
-  std::array<int, 3> faceVertices(int f) const;
-  std::array<int, 3> faceHalfedges(int f) const;
+  std::array<int, 3> faceVertices(int f) const
+  {
+    const int h = FHalfedge[f];
+    return { HTo[HPrev[h]], HTo[h], HTo[HNext[h]] };
+  }
+  std::array<int, 3> faceHalfedges(int f) const
+  {
+    const int h = FHalfedge[f];
+    return { h, HNext[h], HNext[HNext[h]] };
+  }
   int valence(int v) const;
   /// Outgoing halfedges of v, starting at halfedge(v).
   void outgoing(int v, std::vector<int>& out) const;
