@@ -2,7 +2,7 @@
 // ebremesh: command-line front end of vtkErrorBoundedRemesh.
 //
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
-//            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification]
+//            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--no-coarsening]
 //            [--keep-duplicate-points] [--no-input-arrays] [--quiet]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
@@ -53,7 +53,10 @@ const char* Usage =
   "  --max-error PERCENT      error bound in percent of the bounding-box diagonal (default 0.2)\n"
   "  --max-error-abs DIST     error bound as an absolute distance (overrides --max-error)\n"
   "  --stats FILE.json        write the run summary as JSON\n"
-  "  --no-simplification      skip the initial simplification pass (change only bad regions)\n"
+  "  --no-simplification      skip the initial simplification and the coarsening (the surface\n"
+  "                           changes around bad triangles and where the final relocation\n"
+  "                           raises angles)\n"
+  "  --no-coarsening          skip the coarsening after the angle pass (more vertices, faster)\n"
   "  --keep-duplicate-points  do not weld points with identical coordinates (STL files are\n"
   "                           triangle soups: welding makes them one surface)\n"
   "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
@@ -115,7 +118,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> positional;
   double minAngle = 30.0, maxErrorPercent = 0.2, maxErrorAbs = -1.0;
   std::string statsPath;
-  bool quiet = false, simplify = true, weld = true, arrays = true;
+  bool quiet = false, simplify = true, coarsen = true, weld = true, arrays = true;
   for (int i = 1; i < argc; ++i)
   {
     std::string a = argv[i];
@@ -151,6 +154,8 @@ int main(int argc, char* argv[])
       quiet = true;
     else if (a == "--no-simplification")
       simplify = false;
+    else if (a == "--no-coarsening")
+      coarsen = false;
     else if (a == "--keep-duplicate-points")
       weld = false;
     else if (a == "--no-input-arrays")
@@ -266,6 +271,7 @@ int main(int argc, char* argv[])
     remesh->SetMaximumHausdorffDistance(maxErrorPercent / 100.0);
   }
   remesh->SetInitialSimplification(simplify);
+  remesh->SetCoarsening(coarsen);
   remesh->SetWeldDuplicatePoints(weld);
   remesh->SetPassInputArrays(arrays);
   MessageLog log, pipelineLog;
@@ -356,6 +362,7 @@ int main(int argc, char* argv[])
     { "relocations", fieldValue(output, "Relocations") },
     { "splits", fieldValue(output, "Splits") },
     { "flips", fieldValue(output, "Flips") },
+    { "coarsening_collapses", fieldValue(output, "CoarseningCollapses") },
     { "seconds", fieldValue(output, "ElapsedSeconds") },
   };
   const bool reached = remesh->GetReachedMinimumAngle();

@@ -699,6 +699,7 @@ int vtkErrorBoundedRemesh::RequestData(
   opt.initialSimplification = this->InitialSimplification;
   opt.simplificationAngleGuard = this->SimplificationAngleGuard;
   opt.allowFlips = this->AllowFlips;
+  opt.coarsening = this->Coarsening;
   opt.finalRelocation = this->FinalRelocation;
   opt.maxVertices = this->MaximumNumberOfVertices;
   // the core's default cap, 4 x (input vertices) + 1000, would overflow an int past 536 million
@@ -782,7 +783,7 @@ int vtkErrorBoundedRemesh::RequestData(
   const char* summaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
     "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
     "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
-    "Flips", "FacesBelowMinimumAngle", "ElapsedSeconds" };
+    "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds" };
   // After an abort, point and cell data are not carried: that is a closest-point query per output
   // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
   // to stop. Field data is copied (no work).
@@ -885,7 +886,7 @@ int vtkErrorBoundedRemesh::RequestData(
     static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
     static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
     static_cast<double>(s.splits), static_cast<double>(s.flips),
-    static_cast<double>(below), s.seconds };
+    static_cast<double>(s.coarseningCollapses), static_cast<double>(below), s.seconds };
   static_assert(sizeof(values) / sizeof(values[0]) == sizeof(summaryNames) / sizeof(summaryNames[0]),
     "one value per summary name");
   for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
@@ -911,6 +912,7 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PassInputArrays: " << this->PassInputArrays << "\n";
   os << indent << "SimplificationAngleGuard: " << this->SimplificationAngleGuard << "\n";
   os << indent << "AllowFlips: " << this->AllowFlips << "\n";
+  os << indent << "Coarsening: " << this->Coarsening << "\n";
   os << indent << "FinalRelocation: " << this->FinalRelocation << "\n";
   os << indent << "MaximumNumberOfVertices: " << this->MaximumNumberOfVertices << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";

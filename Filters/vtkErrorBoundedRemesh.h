@@ -72,7 +72,8 @@
  * the run: `MinimumAngleTarget`, `HausdorffDistanceBound` (world units), `AchievedMinimumAngle`,
  * `AchievedMaximumError` (certified, both directions), `InputMinimumAngle`, `InputVertices`,
  * `OutputVertices`, `WeldedPoints`, the operator counts `SimplificationCollapses`, `Collapses`,
- * `Relocations`, `Splits`, `Flips`, and `FacesBelowMinimumAngle`, `ElapsedSeconds`.
+ * `Relocations`, `Splits`, `Flips`, `CoarseningCollapses`, and `FacesBelowMinimumAngle`,
+ * `ElapsedSeconds`.
  *
  * With PassInputArrays (default on), the input's arrays are carried over: point data is interpolated
  * at each output vertex's closest point on the input (linear on the input triangle there), cell data
@@ -161,7 +162,9 @@ public:
   /**
    * Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while the
    * bound holds, which removes vertices the bound does not need (fewer output vertices, and the whole
-   * surface changes). Turn off to change the surface only around bad triangles. Default on.
+   * surface changes). Off: no coarsening either (see Coarsening), so only the final relocation
+   * (FinalRelocation) moves vertices away from bad triangles; turn both off to change the surface
+   * only around bad triangles. Default on.
    */
   vtkSetMacro(InitialSimplification, bool);
   vtkGetMacro(InitialSimplification, bool);
@@ -206,6 +209,21 @@ public:
   vtkSetMacro(AllowFlips, bool);
   vtkGetMacro(AllowFlips, bool);
   vtkBooleanMacro(AllowFlips, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Coarsen after the angle pass: collapse every edge, shortest first, whose collapse keeps each
+   * angle of the new patch above max(MinimumAngle, SimplificationAngleGuard) within the bound; twice,
+   * with a relocation pass between when FinalRelocation is on. It removes the vertices the angle
+   * pass's splits and the simplification left that neither bound needs (about 10% fewer output
+   * vertices at 30 and 35 degrees on the benchmark meshes, for about 10% more time). Like the
+   * simplification it changes the whole surface: it runs only when InitialSimplification is on.
+   * Default on.
+   */
+  vtkSetMacro(Coarsening, bool);
+  vtkGetMacro(Coarsening, bool);
+  vtkBooleanMacro(Coarsening, bool);
   ///@}
 
   ///@{
@@ -269,6 +287,7 @@ protected:
   bool PassInputArrays = true;
   double SimplificationAngleGuard = 10.0;
   bool AllowFlips = true;
+  bool Coarsening = true;
   bool FinalRelocation = true;
   int MaximumNumberOfVertices = 0;
   vtkIdType MaximumNumberOfIterations = 0;

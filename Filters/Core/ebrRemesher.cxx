@@ -5,7 +5,9 @@
 //  2. simplify():         fidelity-only edge collapses, shortest edge first (authors' initial pass).
 //  3. anglePass():        the dynamic priority queue of small angles (paper, section 2), resolved by
 //                         collapse, flip, relocation, or a longest-side-propagation split.
-//  4. finalRelocation():  every vertex, smallest incident angle first (authors' final pass).
+//  4. finishingPasses(): coarsening (collapses that keep every angle above theta, shortest edge
+//                         first), finalRelocation() (every vertex, smallest incident angle first,
+//                         the authors' final pass), coarsening once more, relocation once more.
 //  5. extract():          compact output, seam copies glued back, per-face angle and error.
 //
 // Every operator is a query/act pair: a Proposal lists the faces it removes or changes and the
@@ -235,7 +237,9 @@ private:
   // ---- phases
   bool setUp();
   void simplify();
+  void collapsePass(bool simplifying);
   void anglePass();
+  void finishingPasses(double lo, double hi);
   void finalRelocation();
   void extract();
 
@@ -2233,6 +2237,17 @@ bool Remesher::reportProgress(double f)
 // attempts a collapse, and attempts are bounded by (edges + 3 * 12 * collapses): it terminates.
 void Remesher::simplify()
 {
+  collapsePass(true);
+}
+
+// The edge queue of the simplification and of the coarsening: shortest edge first; the edges around
+// a survivor are pushed anew (stamped, so older entries of an edge are stale). Terminates: every
+// success removes a vertex, and only a success pushes entries.
+void Remesher::collapsePass(bool simplifying)
+{
+  // coarsening quality: every angle of the new patch above theta, and above the simplification's
+  // guard where theta is smaller (theta = 0 must not mean needles)
+  const double need = std::max(Theta, Opt.simplificationAngleGuard);
   EdgeStamp.assign(M.edgeCapacity(), 0);
   for (int e = 0; e < M.edgeCapacity(); ++e)
     if (!M.isDeletedEdge(e))
@@ -2251,10 +2266,10 @@ void Remesher::simplify()
       return;
     if (M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id])
       continue;
-    const int keep = tryCollapse(2 * en.Id, 0, true);
+    const int keep = tryCollapse(2 * en.Id, simplifying ? 0 : need, simplifying);
     if (keep == Invalid)
       continue;
-    ++S.simplifyCollapses;
+    ++(simplifying ? S.simplifyCollapses : S.coarseningCollapses);
     if (2 * M.numFaces() < GridFaces)
       gridRebuild();
     pushEdgesAround(keep);
@@ -2444,8 +2459,44 @@ void Remesher::anglePass()
 }
 
 // ================================================================================================
-// Phase 4: final relocation, smallest incident angle first, when it raises the ring's min angle by
-// at least 0.1 degree within the bound.
+// Phase 4: the angle pass leaves vertices that the bound and theta no longer need (its splits are
+// local, and its relocations and flips make room): the coarsening collapses every edge whose
+// collapse keeps each angle of the patch above theta (and the guard) within the bound, shortest
+// first; the relocation pass then raises angles, which lets a second coarsening remove more; a last
+// relocation pass follows. The coarsening changes the whole surface, as the simplification does:
+// it runs only with it. Progress goes from lo to hi.
+void Remesher::finishingPasses(double lo, double hi)
+{
+  const bool coarsen = Opt.coarsening && Opt.initialSimplification;
+  const double w = hi - lo;
+  if (coarsen && !Aborted)
+  {
+    ProgressLo = lo;
+    ProgressHi = lo + 0.3 * w;
+    collapsePass(false);
+  }
+  if (coarsen && Opt.finalRelocation && !Aborted)
+  {
+    ProgressLo = lo + 0.3 * w;
+    ProgressHi = lo + 0.55 * w;
+    finalRelocation();
+    if (!Aborted)
+    {
+      ProgressLo = lo + 0.55 * w;
+      ProgressHi = lo + 0.7 * w;
+      collapsePass(false);
+    }
+  }
+  if (Opt.finalRelocation && !Aborted)
+  {
+    ProgressLo = coarsen ? lo + 0.7 * w : lo;
+    ProgressHi = hi;
+    finalRelocation();
+  }
+}
+
+// Final relocation, smallest incident angle first, when it raises the ring's min angle by at least
+// 0.1 degree within the bound.
 void Remesher::finalRelocation()
 {
   std::vector<std::pair<double, int>> order;
@@ -2597,16 +2648,12 @@ bool Remesher::run()
   if (!Aborted)
   {
     ProgressLo = 0.4;
-    ProgressHi = 0.9;
+    ProgressHi = 0.85;
     anglePass();
   }
   lap("angle");
-  if (!Aborted && Opt.finalRelocation)
-  {
-    ProgressLo = 0.9;
-    ProgressHi = 1.0;
-    finalRelocation();
-  }
+  if (!Aborted)
+    finishingPasses(0.85, 1.0);
   lap("final");
   extract();
   lap("extract");
@@ -2628,8 +2675,8 @@ bool Remesher::run()
       std::fill(Treated.begin(), Treated.end(), 0);
       anglePass();
     }
-    if (!Aborted && Opt.finalRelocation)
-      finalRelocation();
+    if (!Aborted)
+      finishingPasses(1.0, 1.0);
     S.facesBelowMinAngle = 0;
     extract();
     lap("escalation");
@@ -2725,6 +2772,7 @@ Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int,
   if (perfect)
   {
     opt.initialSimplification = false;
+    opt.coarsening = false;
     opt.finalRelocation = false;
   }
   Remesher r(points, tris, query, opt, res);

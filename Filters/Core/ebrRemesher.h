@@ -21,7 +21,9 @@
  *     of its shortest edge, an edge flip, a relocation of its vertices, and a split of the local longest
  *     edge found by the longest-side propagation path (Rivara). Every face an operator changes or
  *     creates goes back into the queue.
- *  4. Optional final relocation of every vertex, smallest incident angle first.
+ *  4. Optional coarsening (with the simplification): shortest edges first, collapse where every angle
+ *     of the new patch stays above theta within the bound; then the optional final relocation of
+ *     every vertex, smallest incident angle first; with both, coarsening and relocation once more.
  *
  * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
@@ -115,6 +117,11 @@ struct Options
   double simplificationAngleGuard = 10.0;
   /// Try edge flips in phase 3 and after splits. Default true.
   bool allowFlips = true;
+  /// Run the coarsening after the angle pass (phase 4): collapses, shortest edge first, wherever
+  /// every angle of the new patch stays above max(minAngle, simplificationAngleGuard) within the
+  /// bound; twice, with a relocation pass between when finalRelocation is on. It changes the whole
+  /// surface, like the simplification, and runs only with initialSimplification. Default true.
+  bool coarsening = true;
   /// Run the final relocation pass (phase 4). Default true.
   bool finalRelocation = true;
   /// Vertex cap for splits; 0 means 4 * (input vertices) + 1000.
@@ -138,6 +145,7 @@ struct Stats
   double maxErrorRemeshToInput = 0, maxErrorInputToRemesh = 0;
   long long simplifyCollapses = 0, collapses = 0, relocations = 0, splits = 0, flips = 0;
   long long finalRelocations = 0, failedFaces = 0, iterations = 0;
+  long long coarseningCollapses = 0;
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
   bool hitRefinementDepth = false; ///< a split was refused: too many generations of splits at one place (6, up to 14 after escalation)

@@ -98,8 +98,8 @@
         <Documentation>
           Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while
           the bound holds, which removes vertices the bound does not need (fewer output vertices, and
-          the whole surface changes). Turn off to change the surface only around bad triangles.
-          Default on.
+          the whole surface changes). Off: no coarsening either; turn Final Relocation off too to
+          change the surface only around bad triangles. Default on.
         </Documentation>
       </IntVectorProperty>
 
@@ -154,6 +154,22 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Allow edge flips in the angle pass and around new vertices. Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Coarsening"
+                         label="Coarsening"
+                         command="SetCoarsening"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Coarsen after the angle pass: collapse every edge, shortest first, whose collapse keeps each
+          angle of the new patch above max(Minimum Angle, Simplification Angle Guard) within the
+          bound; twice, with a relocation pass between when Final Relocation is on. About 10% fewer
+          output vertices at 30 and 35 degrees, for about 10% more time. It changes the whole
+          surface, like the simplification, and runs only when Initial Simplification is on.
+          Default on.
         </Documentation>
       </IntVectorProperty>
 

@@ -99,11 +99,12 @@ struct Checked
 
 // Runs the core and checks every guarantee independently; returns the result.
 Checked runAndCheck(const Soup& in, double theta, double rel, bool expectAngle, int samples = 6,
-  bool simplify = true)
+  bool simplify = true, bool coarsen = true)
 {
   ebr::BruteForceQuery q(in.P, in.T);
   ebr::Options opt;
   opt.initialSimplification = simplify;
+  opt.coarsening = coarsen;
   opt.minAngle = theta;
   opt.maxError = rel * diagonal(in.P);
   Checked c{ ebr::remesh(in.P, in.T, q, opt), opt.maxError };
@@ -152,6 +153,28 @@ TEST_CASE(SphereWithPoleNeedles)
   CHECK(minAngleOf(s.P, s.T) < 15);
   auto c = runAndCheck(s, 30, 0.01, true);
   CHECK(c.R.stats.inputMinAngle < 15);
+}
+
+TEST_CASE(CoarseningRemovesVerticesAndKeepsTheGuarantees)
+{
+  // the angle pass's splits leave vertices that theta and delta do not need: the coarsening removes
+  // some, and every guarantee still holds (checked independently by runAndCheck)
+  Soup s = uvSphere(32, 16);
+  for (size_t i = 0; i < s.P.size(); ++i)
+    s.P[i] *= 1.0 + 0.01 * std::sin(17.0 * i);
+  auto on = runAndCheck(s, 30, 0.003, true);
+  auto off = runAndCheck(s, 30, 0.003, true, 6, true, false);
+  CHECK(on.R.stats.coarseningCollapses > 0);
+  CHECK(off.R.stats.coarseningCollapses == 0);
+  CHECK_MSG(on.R.points.size() < off.R.points.size(),
+    std::to_string(on.R.points.size()) + " vs " + std::to_string(off.R.points.size()));
+  // it changes the whole surface, like the simplification: not without it
+  auto local = runAndCheck(s, 30, 0.01, true, 6, false, true);
+  CHECK(local.R.stats.coarseningCollapses == 0 && local.R.stats.simplifyCollapses == 0);
+  // theta = 0: the coarsening keeps to the simplification's guard, no needles
+  auto zero = runAndCheck(s, 0, 0.01, false);
+  CHECK_MSG(zero.R.stats.outputMinAngle >= std::min(10.0, zero.R.stats.inputMinAngle) - 1e-9,
+    std::to_string(zero.R.stats.outputMinAngle));
 }
 
 TEST_CASE(OpenHemisphereKeepsItsBoundary)
