@@ -2667,6 +2667,7 @@ bool Remesher::run()
     const Result before = Res;
     const int start = M.numVertices();
     RoundMaxV = start + std::max(200, start / 4);
+    ProgressLo = ProgressHi = 1.0; // (the progress stays at its end; the callback can still abort)
     for (int round = 0; round < EscalationRounds && !Aborted && anyFaceBelowTheta() &&
          M.numVertices() < RoundMaxV && !S.hitOperationCap;
          ++round)

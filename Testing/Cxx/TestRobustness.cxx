@@ -1291,8 +1291,9 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
   auto full = run(input, log);
   const double fullTime = seconds(t0);
   CHECK(log.Errors.empty());
-  // abort in each phase: simplification, angle pass, final relocation (see ebr::remesh's progress)
-  for (double at : { 0.1, 0.5, 0.95 })
+  // abort in each phase: simplification, angle pass, coarsening, the relocation between the two
+  // coarsenings, the final relocation (see Remesher::run and finishingPasses for the ranges)
+  for (double at : { 0.1, 0.5, 0.86, 0.92, 0.98 })
   {
     Log l;
     Clock::time_point requested;
