@@ -7,7 +7,8 @@
 //                         collapse, flip, relocation, or a longest-side-propagation split.
 //  4. finishingPasses(): coarsening (collapses that keep every angle above theta, shortest edge
 //                         first), finalRelocation() (every vertex, smallest incident angle first,
-//                         the authors' final pass), coarsening once more, relocation once more.
+//                         the authors' final pass), coarsening once more, a relocation of what it
+//                         changed.
 //  5. extract():          compact output, seam copies glued back, per-face angle and error.
 //
 // Every operator is a query/act pair: a Proposal lists the faces it removes or changes and the
@@ -238,9 +239,10 @@ private:
   bool setUp();
   void simplify();
   void collapsePass(bool simplifying);
+  std::vector<int> Survivors; // the coarsening's surviving vertices, for a local relocation after it
   void anglePass();
   void finishingPasses(double lo, double hi);
-  void finalRelocation();
+  void finalRelocation(bool local = false);
   void extract();
 
   // ---- operators (query + act)
@@ -2270,6 +2272,8 @@ void Remesher::collapsePass(bool simplifying)
     if (keep == Invalid)
       continue;
     ++(simplifying ? S.simplifyCollapses : S.coarseningCollapses);
+    if (!simplifying)
+      Survivors.push_back(keep);
     if (2 * M.numFaces() < GridFaces)
       gridRebuild();
     pushEdgesAround(keep);
@@ -2463,8 +2467,8 @@ void Remesher::anglePass()
 // local, and its relocations and flips make room): the coarsening collapses every edge whose
 // collapse keeps each angle of the patch above theta (and the guard) within the bound, shortest
 // first; the relocation pass then raises angles, which lets a second coarsening remove more; a last
-// relocation pass follows. The coarsening changes the whole surface, as the simplification does:
-// it runs only with it. Progress goes from lo to hi.
+// relocation pass follows, local to what the second coarsening changed. The coarsening changes the
+// whole surface, as the simplification does: it runs only with it. Progress goes from lo to hi.
 void Remesher::finishingPasses(double lo, double hi)
 {
   const bool coarsen = Opt.coarsening && Opt.initialSimplification;
@@ -2484,25 +2488,47 @@ void Remesher::finishingPasses(double lo, double hi)
     {
       ProgressLo = lo + 0.55 * w;
       ProgressHi = lo + 0.7 * w;
+      Survivors.clear();
       collapsePass(false);
     }
+    // the whole mesh was relocated just before: the last pass relocates where the second
+    // coarsening changed it (the survivors and their neighbours)
+    if (!Aborted)
+    {
+      ProgressLo = lo + 0.7 * w;
+      ProgressHi = hi;
+      finalRelocation(true);
+    }
   }
-  if (Opt.finalRelocation && !Aborted)
+  else if (Opt.finalRelocation && !Aborted)
   {
-    ProgressLo = coarsen ? lo + 0.7 * w : lo;
+    ProgressLo = lo;
     ProgressHi = hi;
     finalRelocation();
   }
 }
 
 // Final relocation, smallest incident angle first, when it raises the ring's min angle by at least
-// 0.1 degree within the bound.
-void Remesher::finalRelocation()
+// 0.1 degree within the bound. `local`: only the coarsening's survivors and their neighbours.
+void Remesher::finalRelocation(bool local)
 {
   std::vector<std::pair<double, int>> order;
+  std::vector<char> take;
+  if (local)
+  {
+    take.assign(M.vertexCapacity(), 0);
+    for (int k : Survivors)
+      if (!M.isDeletedVertex(k) && !M.isIsolated(k))
+      {
+        take[k] = 1;
+        M.outgoing(k, TmpOut);
+        for (int h : TmpOut)
+          take[M.to(h)] = 1;
+      }
+  }
   for (int v = 0; v < M.vertexCapacity(); ++v)
   {
-    if (M.isDeletedVertex(v) || M.isIsolated(v) || M.isLocked(v))
+    if (M.isDeletedVertex(v) || M.isIsolated(v) || M.isLocked(v) || (local && !take[v]))
       continue;
     order.emplace_back(ringMinAngle(v), v);
   }

@@ -23,7 +23,8 @@
  *     creates goes back into the queue.
  *  4. Optional coarsening (with the simplification): shortest edges first, collapse where every angle
  *     of the new patch stays above theta within the bound; then the optional final relocation of
- *     every vertex, smallest incident angle first; with both, coarsening and relocation once more.
+ *     every vertex, smallest incident angle first; with both, the coarsening once more and a
+ *     relocation of the vertices it changed.
  *
  * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
