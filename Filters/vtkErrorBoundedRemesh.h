@@ -9,8 +9,10 @@
  * dynamic priority queue, smallest first, and removed by local operators (edge collapse, vertex
  * relocation, edge flip, and a split of the local longest edge found by the longest-side propagation
  * path). An operator is applied only when it keeps the topology, flips no face, does not make the local
- * minimum angle worse and keeps the error within the bound. Only regions with bad triangles are changed,
- * apart from an optional fidelity-only simplification pass that removes vertices the bound does not need.
+ * minimum angle worse and keeps the error within the bound. Regions with bad triangles are changed;
+ * besides, an optional fidelity-only simplification before, and a coarsening after the angle pass,
+ * remove vertices that the bound and the angle do not need, and an optional relocation pass at the end
+ * raises angles (see InitialSimplification, Coarsening, FinalRelocation).
  *
  * The bound is certified, not sampled: the distance to a triangle is convex, so over a triangle its
  * maximum is reached at a corner; both directions of the Hausdorff distance are bounded that way with
@@ -63,7 +65,7 @@
  *    bit for bit and the same triangles, as the cleaning above leaves them (exact duplicates welded,
  *    triangles repeating a point or another triangle dropped, faces re-oriented, points no triangle
  *    uses left out, so point ids may be renumbered). MinimumAngle 0, which every mesh meets, is no
- *    such shortcut: the simplification and the final relocation run as set.
+ *    such shortcut: the simplification, the coarsening and the final relocation run as set.
  * The input data object is never modified.
  *
  * Output: the remeshed triangles (double precision points) with two cell arrays,
@@ -174,7 +176,8 @@ public:
   ///@{
   /**
    * Expert: smallest angle, in degrees, that a simplification collapse may create (unless the region
-   * already had a smaller one). Default 10, range [0, 59].
+   * already had a smaller one); the coarsening keeps every angle above it too where MinimumAngle is
+   * smaller. Default 10, range [0, 59].
    */
   vtkSetClampMacro(SimplificationAngleGuard, double, 0.0, 59.0);
   vtkGetMacro(SimplificationAngleGuard, double);
@@ -214,12 +217,12 @@ public:
   ///@{
   /**
    * Coarsen after the angle pass: collapse every edge, shortest first, whose collapse keeps each
-   * angle of the new patch above max(MinimumAngle, SimplificationAngleGuard) within the bound; twice,
-   * with a relocation pass between when FinalRelocation is on. It removes the vertices the angle
-   * pass's splits and the simplification left that neither bound needs (about 10% fewer output
-   * vertices at 30 and 35 degrees on the benchmark meshes, for about 10% more time). Like the
-   * simplification it changes the whole surface: it runs only when InitialSimplification is on.
-   * Default on.
+   * angle of the new patch above max(MinimumAngle, SimplificationAngleGuard) within the bound. With
+   * FinalRelocation on, a relocation pass follows and the coarsening runs a second time. It removes
+   * vertices that the angle pass's splits and the simplification left and that neither the bound nor
+   * the angle needs (on the benchmark meshes 12% fewer output vertices at 30 degrees, 11% at 35, 3% at
+   * 40, for 10-15% more time: docs/BENCHMARKS.md). Like the simplification it changes the whole
+   * surface: it runs only when InitialSimplification is on. Default on.
    */
   vtkSetMacro(Coarsening, bool);
   vtkGetMacro(Coarsening, bool);
@@ -227,7 +230,10 @@ public:
   ///@}
 
   ///@{
-  /** Relocate every vertex once more at the end when that raises its angles. Default on. */
+  /**
+   * Relocate every vertex once more at the end when that raises its angles; with Coarsening, between
+   * the two coarsenings, and after the second one where it changed the mesh. Default on.
+   */
   vtkSetMacro(FinalRelocation, bool);
   vtkGetMacro(FinalRelocation, bool);
   vtkBooleanMacro(FinalRelocation, bool);

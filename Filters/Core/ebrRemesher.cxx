@@ -1338,7 +1338,8 @@ void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vecto
 
 // The crossing grid's cell is about two mean edge lengths of the current remesh: the simplification
 // coarsens the remesh tens of times, and a fixed cell is too fine at its end or too coarse at its
-// start. Rebuilt when the face count has halved or doubled; the grid's answers do not depend on it.
+// start. Rebuilt when a collapse pass has halved the face count and at the start of the angle pass
+// (which may double it); the grid's answers do not depend on it.
 void Remesher::gridRebuild()
 {
   double sum = 0;
@@ -2236,7 +2237,8 @@ bool Remesher::reportProgress(double f)
 // ================================================================================================
 // Phase 2: fidelity-only simplification, shortest edge first. An edge is re-queued only when an
 // applied collapse changed its neighbourhood (stamps), so each pop either discards a stale entry or
-// attempts a collapse, and attempts are bounded by (edges + 3 * 12 * collapses): it terminates.
+// attempts a collapse, and attempts are bounded by the edges plus, per collapse, three per face
+// around the survivor: it terminates.
 void Remesher::simplify()
 {
   collapsePass(true);
@@ -2250,6 +2252,7 @@ void Remesher::collapsePass(bool simplifying)
   // coarsening quality: every angle of the new patch above theta, and above the simplification's
   // guard where theta is smaller (theta = 0 must not mean needles)
   const double need = std::max(Theta, Opt.simplificationAngleGuard);
+  EdgeHeap = MinHeap(); // (an aborted pass leaves entries)
   EdgeStamp.assign(M.edgeCapacity(), 0);
   for (int e = 0; e < M.edgeCapacity(); ++e)
     if (!M.isDeletedEdge(e))
@@ -2473,6 +2476,7 @@ void Remesher::finishingPasses(double lo, double hi)
 {
   const bool coarsen = Opt.coarsening && Opt.initialSimplification;
   const double w = hi - lo;
+  Survivors.clear();
   if (coarsen && !Aborted)
   {
     ProgressLo = lo;

@@ -114,14 +114,16 @@ struct Options
   /// Run the fidelity-only simplification (phase 2). Default true.
   bool initialSimplification = true;
   /// Smallest angle a simplification collapse may create, degrees, unless the patch already had a
-  /// smaller one. Default 10 (keeps phase 3 from inheriting needles). Range [0, 60].
+  /// smaller one; also the coarsening's floor where minAngle is smaller. Default 10 (keeps phase 3
+  /// from inheriting needles). Range [0, 60].
   double simplificationAngleGuard = 10.0;
   /// Try edge flips in phase 3 and after splits. Default true.
   bool allowFlips = true;
   /// Run the coarsening after the angle pass (phase 4): collapses, shortest edge first, wherever
   /// every angle of the new patch stays above max(minAngle, simplificationAngleGuard) within the
-  /// bound; twice, with a relocation pass between when finalRelocation is on. It changes the whole
-  /// surface, like the simplification, and runs only with initialSimplification. Default true.
+  /// bound. With finalRelocation, a relocation pass follows and the coarsening runs a second time
+  /// (then the last relocation pass is local to what it changed). It changes the whole surface, like
+  /// the simplification, and runs only with initialSimplification. Default true.
   bool coarsening = true;
   /// Run the final relocation pass (phase 4). Default true.
   bool finalRelocation = true;

@@ -112,7 +112,8 @@
         <DoubleRangeDomain name="range" min="0.0" max="59.0"/>
         <Documentation>
           Expert: smallest angle, in degrees, that a simplification collapse may create (unless the
-          region already had a smaller one). Default 10, range [0, 59].
+          region already had a smaller one); the coarsening keeps every angle above it too where
+          Minimum Angle is smaller. Default 10, range [0, 59].
         </Documentation>
       </DoubleVectorProperty>
 
@@ -166,10 +167,10 @@
         <Documentation>
           Coarsen after the angle pass: collapse every edge, shortest first, whose collapse keeps each
           angle of the new patch above max(Minimum Angle, Simplification Angle Guard) within the
-          bound; twice, with a relocation pass between when Final Relocation is on. About 10% fewer
-          output vertices at 30 and 35 degrees, for about 10% more time. It changes the whole
-          surface, like the simplification, and runs only when Initial Simplification is on.
-          Default on.
+          bound. With Final Relocation on, a relocation pass follows and the coarsening runs a second
+          time. On the benchmark meshes: 12% fewer output vertices at 30 degrees, 11% at 35, 3% at
+          40, for 10-15% more time. It changes the whole surface, like the simplification, and runs
+          only when Initial Simplification is on. Default on.
         </Documentation>
       </IntVectorProperty>
 
@@ -180,7 +181,8 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Relocate every vertex once more at the end when that raises its angles. Default on.
+          Relocate every vertex once more at the end when that raises its angles; with Coarsening,
+          between the two coarsenings, and after the second one where it changed the mesh. Default on.
         </Documentation>
       </IntVectorProperty>
 
