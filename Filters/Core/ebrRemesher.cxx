@@ -2263,6 +2263,10 @@ void Remesher::collapsePass(bool simplifying)
     }
   const double total = static_cast<double>(EdgeHeap.size());
   long long pops = 0;
+  // (a report at the start too: a short pass would otherwise not report at all, and the callback
+  // could not stop it)
+  if (!reportProgress(0.0))
+    return;
   while (!EdgeHeap.empty())
   {
     HeapEntry en = EdgeHeap.top();

@@ -1292,9 +1292,9 @@ TEST_CASE(FaultsAbortStopsPromptlyWithAValidMesh)
   const double fullTime = seconds(t0);
   CHECK(log.Errors.empty());
   // abort in each phase: simplification, angle pass, coarsening, the relocation between the two
-  // coarsenings, the second coarsening or the local relocation after it (see Remesher::run and
-  // finishingPasses for the ranges)
-  for (double at : { 0.1, 0.5, 0.86, 0.92, 0.95 })
+  // coarsenings, the second coarsening (it reports at its start, 0.9325), the local relocation after
+  // it (from 0.955; see Remesher::run and finishingPasses for the ranges)
+  for (double at : { 0.1, 0.5, 0.86, 0.92, 0.93, 0.95 })
   {
     Log l;
     Clock::time_point requested;
