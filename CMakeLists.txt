@@ -28,6 +28,8 @@ include(GNUInstallDirs) # before vtk_module_build
 include(CTest)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# (the core certifies an operator's bounds on several threads: Options::threads)
+find_package(Threads REQUIRED)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

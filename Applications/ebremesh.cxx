@@ -3,7 +3,7 @@
 //
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
 //            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--no-coarsening]
-//            [--keep-duplicate-points] [--no-input-arrays] [--quiet]
+//            [--keep-duplicate-points] [--no-input-arrays] [--threads N] [--quiet]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
@@ -60,6 +60,8 @@ const char* Usage =
   "  --keep-duplicate-points  do not weld points with identical coordinates (STL files are\n"
   "                           triangle soups: welding makes them one surface)\n"
   "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
+  "  --threads N              threads that certify the bounds (default 0: the machine's, at most\n"
+  "                           2; the output does not depend on it)\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
 
@@ -119,6 +121,7 @@ int main(int argc, char* argv[])
   double minAngle = 30.0, maxErrorPercent = 0.2, maxErrorAbs = -1.0;
   std::string statsPath;
   bool quiet = false, simplify = true, coarsen = true, weld = true, arrays = true;
+  double threads = 0;
   for (int i = 1; i < argc; ++i)
   {
     std::string a = argv[i];
@@ -141,6 +144,15 @@ int main(int argc, char* argv[])
       needValue(maxErrorPercent);
     else if (a == "--max-error-abs")
       needValue(maxErrorAbs);
+    else if (a == "--threads")
+    {
+      needValue(threads);
+      if (!(threads >= 0 && threads <= 16 && threads == std::floor(threads)))
+      {
+        std::cerr << "ebremesh: --threads needs a whole number from 0 to 16\n" << Usage;
+        return 2;
+      }
+    }
     else if (a == "--stats")
     {
       if (i + 1 >= argc)
@@ -274,6 +286,7 @@ int main(int argc, char* argv[])
   remesh->SetCoarsening(coarsen);
   remesh->SetWeldDuplicatePoints(weld);
   remesh->SetPassInputArrays(arrays);
+  remesh->SetNumberOfThreads(static_cast<int>(threads));
   MessageLog log, pipelineLog;
   log.watch(remesh);
   pipelineLog.watch(remesh->GetExecutive()); // its generic "returned failure" dump adds nothing
@@ -364,6 +377,7 @@ int main(int argc, char* argv[])
     { "flips", fieldValue(output, "Flips") },
     { "coarsening_collapses", fieldValue(output, "CoarseningCollapses") },
     { "seconds", fieldValue(output, "ElapsedSeconds") },
+    { "threads", fieldValue(output, "Threads") },
   };
   const bool reached = remesh->GetReachedMinimumAngle();
   if (!quiet)

@@ -15,7 +15,7 @@ vtk_module_add_module(ErrorBoundedRemesh::Filters
 vtk_module_include(ErrorBoundedRemesh::Filters
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(ErrorBoundedRemesh::Filters
-  PRIVATE Eigen3::Eigen)
+  PRIVATE Eigen3::Eigen Threads::Threads)
 # Only the filter class is the library's interface (its export macro): the core's symbols stay
 # internal, so its calls between inline helpers bind directly instead of through the PLT.
 vtk_module_set_properties(ErrorBoundedRemesh::Filters

@@ -707,6 +707,7 @@ int vtkErrorBoundedRemesh::RequestData(
     opt.maxVertices = VTK_INT_MAX;
   opt.maxOperations = static_cast<long long>(this->MaximumNumberOfIterations);
   opt.certifyDepth = this->CertificationDepth;
+  opt.threads = this->NumberOfThreads;
   bool aborted = false; // the core stops exactly when this callback says so
   opt.progress = [this, &aborted](double f) {
     this->UpdateProgress(f);
@@ -783,7 +784,7 @@ int vtkErrorBoundedRemesh::RequestData(
   const char* summaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
     "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
     "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
-    "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds" };
+    "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads" };
   // After an abort, point and cell data are not carried: that is a closest-point query per output
   // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
   // to stop. Field data is copied (no work).
@@ -886,7 +887,8 @@ int vtkErrorBoundedRemesh::RequestData(
     static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
     static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
     static_cast<double>(s.splits), static_cast<double>(s.flips),
-    static_cast<double>(s.coarseningCollapses), static_cast<double>(below), s.seconds };
+    static_cast<double>(s.coarseningCollapses), static_cast<double>(below), s.seconds,
+    static_cast<double>(s.threads) };
   static_assert(sizeof(values) / sizeof(values[0]) == sizeof(summaryNames) / sizeof(summaryNames[0]),
     "one value per summary name");
   for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
@@ -917,6 +919,7 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfVertices: " << this->MaximumNumberOfVertices << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "CertificationDepth: " << this->CertificationDepth << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "AchievedMinimumAngle: " << this->AchievedMinimumAngle << "\n";
   os << indent << "AchievedMaximumError: " << this->AchievedMaximumError << "\n";
   os << indent << "AbsoluteErrorBound: " << this->AbsoluteErrorBound << "\n";

@@ -268,6 +268,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Expert: threads that certify each operator's bounds together (its new triangles, the input
+   * triangles it touches, the self-intersection test); 0 (default) means the machine's hardware threads, at
+   * most 2 (more gain little: an operator has a few dozen bounds). The output does not depend on
+   * it. The locator is queried by one thread at a time; progress is reported from the calling
+   * thread. Range [0, 16].
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 16);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
   /** Results of the last run. */
   vtkGetMacro(AchievedMinimumAngle, double);
   vtkGetMacro(AchievedMaximumError, double);
@@ -298,6 +310,7 @@ protected:
   int MaximumNumberOfVertices = 0;
   vtkIdType MaximumNumberOfIterations = 0;
   int CertificationDepth = 24;
+  int NumberOfThreads = 0;
 
   double AchievedMinimumAngle = 0.0;
   double AchievedMaximumError = 0.0;

@@ -6,6 +6,7 @@
 # ITERATIONS times (default 60; two filter runs each: a kept filter re-executed and a new one) in one
 # process and fails if the heap in use or the resident set grows after a warm-up of 10 iterations
 # (limits: 16 KiB of heap, 2 MiB of RSS), or grows in most iterations. The numbers are printed.
+# The filters run on one thread (TestSoak.cxx says why).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}

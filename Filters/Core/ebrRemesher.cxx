@@ -19,11 +19,17 @@
 
 #include "ebrGeometry.h"
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <unordered_map>
 #include <sstream>
@@ -197,6 +203,154 @@ struct Certificate
   VInfo MovedInfo;
 };
 
+// Tasks of one certify() call on several threads: run(n, task) runs task(j, lane) for j in [0, n),
+// each on whichever thread claims it first, the calling thread included (lane 0; helpers are
+// lanes 1...). A task returns false to fail the batch; the tasks not started then are skipped.
+// Each task writes only its own results, so what a batch computes does not depend on the number
+// of threads or on which thread ran which task.
+//
+// The helpers wait between batches spinning for a while (in the hot loops a batch follows the last
+// within tens of microseconds), then asleep on a condition variable. A task is claimed by a
+// compare-and-swap on one word that holds the batch's generation, its number of tasks and the next
+// index, so a helper still leaving one batch cannot claim a task of the next.
+// A pause in a spin loop.
+inline void cpuRelax()
+{
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+class TaskLanes
+{
+public:
+  using Task = std::function<bool(int index, int lane)>;
+  explicit TaskLanes(int threads)
+  {
+    for (int lane = 1; lane < threads; ++lane)
+      Helpers.emplace_back([this, lane] { helper(lane); });
+  }
+  ~TaskLanes()
+  {
+    Stop = true;
+    {
+      std::lock_guard<std::mutex> lock(Mx);
+    }
+    Cv.notify_all();
+    for (auto& t : Helpers)
+      t.join();
+  }
+  TaskLanes(const TaskLanes&) = delete;
+  TaskLanes& operator=(const TaskLanes&) = delete;
+  int lanes() const { return 1 + static_cast<int>(Helpers.size()); }
+  // True if no task failed. Rethrows (on this thread) what a helper's task threw.
+  bool run(int n, const Task& task)
+  {
+    if (Helpers.empty() || n < 2 || n >= (1 << 20))
+    {
+      for (int j = 0; j < n; ++j)
+        if (!task(j, 0))
+          return false;
+      return true;
+    }
+    Failed = false;
+    Current = &task;
+    Done = 0;
+    Gen = (Gen + 1) & 0xffffff;
+    Word.store(pack(Gen, n, 0));
+    if (Sleeping.load() > 0)
+    {
+      {
+        std::lock_guard<std::mutex> lock(Mx);
+      }
+      Cv.notify_all();
+    }
+    drain(Gen, 0);
+    while (Done.load() < n)
+      cpuRelax(); // (the last tasks, on helpers)
+    Current = nullptr;
+    if (Error)
+    {
+      std::exception_ptr e = Error;
+      Error = nullptr;
+      std::rethrow_exception(e);
+    }
+    return !Failed.load();
+  }
+
+private:
+  static uint64_t pack(uint64_t gen, uint64_t n, uint64_t next) { return (gen << 40) | (n << 20) | next; }
+  // Claims and runs tasks of generation `gen` until none is left.
+  void drain(uint64_t gen, int lane)
+  {
+    for (;;)
+    {
+      uint64_t w = Word.load();
+      const uint64_t n = (w >> 20) & 0xfffff, next = w & 0xfffff;
+      if ((w >> 40) != gen || next >= n)
+        return;
+      if (!Word.compare_exchange_weak(w, w + 1))
+        continue;
+      // (the batch cannot end, nor Current change, before this claimed task is counted done)
+      if (!Failed.load())
+      {
+        try
+        {
+          if (!(*Current)(static_cast<int>(next), lane))
+            Failed = true;
+        }
+        catch (...)
+        {
+          std::lock_guard<std::mutex> lock(Mx);
+          if (!Error)
+            Error = std::current_exception();
+          Failed = true;
+        }
+      }
+      Done.fetch_add(1);
+    }
+  }
+  void helper(int lane)
+  {
+    uint64_t seen = 0;
+    for (;;)
+    {
+      int spins = 0;
+      while ((Word.load() >> 40) == seen && !Stop.load())
+      {
+        if (++spins < SpinsBeforeSleep)
+        {
+          cpuRelax();
+          continue;
+        }
+        std::unique_lock<std::mutex> lock(Mx);
+        ++Sleeping;
+        Cv.wait(lock, [&] { return (Word.load() >> 40) != seen || Stop.load(); });
+        --Sleeping;
+        spins = 0;
+      }
+      if (Stop.load())
+        return;
+      seen = Word.load() >> 40;
+      drain(seen, lane);
+    }
+  }
+  static constexpr int SpinsBeforeSleep = 20000;
+  std::vector<std::thread> Helpers;
+  // (the claimed word and the done count on their own cache lines: both threads write them)
+  alignas(64) std::atomic<uint64_t> Word{ 0 };
+  alignas(64) std::atomic<int> Done{ 0 };
+  alignas(64) std::atomic<int> Sleeping{ 0 };
+  std::atomic<bool> Failed{ false }, Stop{ false };
+  uint64_t Gen = 0;
+  const Task* Current = nullptr;
+  std::exception_ptr Error;
+  std::mutex Mx;
+  std::condition_variable Cv;
+};
+
 struct HeapEntry
 {
   double Key;
@@ -269,7 +423,11 @@ private:
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v) const; ///< smallest angle of the faces around v
   bool certify(const Proposal& p, Certificate& c);
-  bool certifyInputFaces(const Proposal& p, Certificate& c);
+  void prepareInputFaces(const Proposal& p, Certificate& c);
+  bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane);
+  static constexpr int InputFacesPerTask = 4;
+  int RingStamp = 0; // prepareInputFaces(): the faces a proposal replaces and those around them
+  std::unique_ptr<TaskLanes> Lanes;
   void addFacesAround(int v, int stamp, std::vector<Cand>& out);
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
@@ -277,23 +435,32 @@ private:
   void proposeFlip(int e, Proposal& p) const;
 
   // ---- error measure
-  // Exact distance to the input through the query (the locator).
+  // Exact distance to the input through the query (the locator). The query is the caller's and
+  // need not be thread-safe: with several threads, one calls it at a time (lockQuery()).
   VInfo queryPoint(const Vec3& x) const
   {
     VInfo r;
     double d2;
+    auto lock = lockQuery();
     Q.closest(x, r.F, d2);
     r.D = std::sqrt(d2);
     return r;
+  }
+  mutable std::mutex QueryMutex;
+  bool LockQuery = false; // (set when certify() runs on several threads)
+  std::unique_lock<std::mutex> lockQuery() const
+  {
+    return LockQuery ? std::unique_lock<std::mutex>(QueryMutex) : std::unique_lock<std::mutex>();
   }
   // Distance to the input found by descent over input faces from a hint face: a real distance to a
   // real input triangle, hence an upper bound of d(x, M_I), which is all a certificate needs. When it
   // comes out near the bound (where a missed closer face would cost a rejection) or there is no hint,
   // the exact query decides.
-  VInfo queryNear(
-    const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid, bool exactIfFar = true) const;
+  // `lane`: the thread's scratch (Scratch).
+  VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid,
+    bool exactIfFar = true, int lane = 0) const;
   double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
-    const VInfo& ib, const VInfo& ic, double limit, double tol) const;
+    const VInfo& ib, const VInfo& ic, double limit, double tol, int lane = 0) const;
   struct RPiece
   {
     Vec3 Q[3];
@@ -310,22 +477,43 @@ private:
     int Depth;
     double Lower, Upper;
   };
-  std::vector<int> PIdx, RootIdx, FanWit;
-  std::vector<double> PVal, RootRows, MidVal;
-  void evalRemeshPiece(RPiece& pc, double limit, double tol) const;
-  double prismBound(const Vec3 q[3], const VInfo ci[3], double stop) const;
-  mutable std::vector<int> PatchFaces, PatchStamp;
-  mutable int PatchStampNow = 0;
-  mutable std::vector<RPiece> RPool;
-  mutable std::vector<std::pair<double, int>> RHeap;
-  std::vector<IPiece> IHeap;
+
+  void evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const;
+  double prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int lane) const;
+  // What the bounds work in, one per thread (certify() runs its bounds as tasks on several), with
+  // their counters (summed for the trace).
+  struct alignas(64) Scratch // (a cache line of its own: each thread writes its counters often)
+  {
+    // remesh to input: boundRemeshTriangle(), prismBound(), queryNear()
+    std::vector<RPiece> RPool;
+    std::vector<std::pair<double, int>> RHeap;
+    std::vector<int> PatchFaces, PatchStamp, NearIds;
+    int PatchStampNow = 0;
+    long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, RFans = 0, RFanWins = 0,
+              RPrisms = 0, RPrismWins = 0;
+    // input to remesh: boundInputTriangle()
+    long long IQuick = 0;
+    std::vector<int> PIdx, RootIdx, FanWit;
+    std::vector<double> PVal, RootRows, MidVal;
+    std::vector<IPiece> Heap;
+    // Distance rows of input vertices against the candidate list of one certify() call
+    // (boundInputTriangle with sharedRows): valid while VRowStamp[v] == VRowNow.
+    std::vector<int> VRowStamp, VRowOffset;
+    std::vector<double> VRowData;
+    int VRowBase = -1;
+    long long Calls = 0, Splits = 0, Entries = 0, Exact = 0, Fans = 0, FanWins = 0;
+  };
+  mutable std::vector<Scratch> Sc = std::vector<Scratch>(1);
+  long long isum(long long Scratch::*m) const
+  {
+    long long n = 0;
+    for (const auto& x : Sc)
+      n += x.*m;
+    return n;
+  }
+  int VRowNow = 0;
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-    std::vector<int>& witnesses, bool sharedRows = false);
-  // Distance rows of input vertices against the candidate list of one certify() call
-  // (boundInputTriangle with sharedRows): valid while VRowStamp[v] == VRowNow.
-  std::vector<int> VRowStamp, VRowOffset;
-  std::vector<double> VRowData;
-  int VRowNow = 0, VRowBase = -1;
+    std::vector<int>& witnesses, int lane, bool sharedRows = false);
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   Vec3 projectToInput(const Vec3& x, int hint) const;
@@ -387,8 +575,7 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  double PhaseSec[5] = { 0, 0, 0, 0, 0 }; // trace: vertex, crossing, screening, r2i, i2r seconds
-  mutable long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, IQuick = 0, ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, RFans = 0, RFanWins = 0, RPrisms = 0, RPrismWins = 0;
+  double PhaseSec[4] = { 0, 0, 0, 0 }; // trace: vertex, -, screening, tasks seconds
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -409,14 +596,20 @@ private:
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
-  std::vector<uint64_t> TmpKeys;
-  std::vector<int> TestStamp;
-  int TestStampNow = 0;
+  // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
+  // line of its own, as the other tasks' scratch)
+  struct alignas(64) CrossScratch
+  {
+    std::vector<uint64_t> Keys;
+    std::vector<int> TestStamp, Stamp;
+    int TestStampNow = 0, StampNow = 0;
+  };
+  CrossScratch Cross;
 
   // scratch
-  mutable std::vector<int> TmpFaces, TmpOut, NearIds, ScreenStamp, CertWit;
+  mutable std::vector<int> TmpFaces, TmpOut, ScreenStamp;
   int ScreenStampNow = 0;
-  std::vector<Cand> CertBase, CertAll; // certifyInputFaces' candidate lists, kept between calls
+  std::vector<Cand> CertBase, CertAll; // prepareInputFaces()' candidate lists, kept between calls
 };
 
 // ================================================================================================
@@ -538,7 +731,8 @@ bool Remesher::setUp()
     VI[v].F = TmpFaces.empty() ? Invalid : TmpFaces[0];
   }
   InStamp.assign(nt, 0);
-  PatchStamp.assign(nt, 0);
+  for (auto& x : Sc)
+    x.PatchStamp.assign(nt, 0);
   FaceStamp.assign(M.faceCapacity(), 0);
   GridKeys.assign(M.faceCapacity(), {});
   gridRebuild();
@@ -607,8 +801,9 @@ bool Remesher::checkGeometry(const Proposal& p, double& newMin) const
   return true;
 }
 
-VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool exactIfFar) const
+VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool exactIfFar, int lane) const
 {
+  std::vector<int>& nearIds = Sc[lane].NearIds;
   VInfo r;
   r.F = Invalid;
   r.D = Inf;
@@ -666,10 +861,12 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
   if (r.D > Delta && exactIfFar)
   {
     // would be a rejection: let the exact query decide whether a closer face was missed
-    if (Q.trianglesNear(x, Delta, NearIds))
+    auto lock = lockQuery();
+    if (Q.trianglesNear(x, Delta, nearIds))
     {
+      lock = std::unique_lock<std::mutex>(); // (nearIds is this thread's)
       // (the locator's candidates, measured with the kernel every other distance here uses)
-      for (int g : NearIds)
+      for (int g : nearIds)
         if (g >= 0 && g < static_cast<int>(InTri.size()))
         {
           const double reach = std::min(r.D, Delta) + InRadius[g];
@@ -719,8 +916,9 @@ Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
 // maximum of the frontier's upper bounds is a valid bound at every moment. It stops when that maximum
 // is within `limit` and within `tol` of the largest distance seen (a true lower bound), when a corner
 // is farther than `limit` (a proven violation), or when depth or budget run out.
-void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
+void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const
 {
+  Scratch& s = Sc[lane];
   const Vec3* q = pc.Q;
   pc.Lower = std::max({ pc.I[0].D, pc.I[1].D, pc.I[2].D });
   double upper = pc.Lower + coverRadius(q[0], q[1], q[2]);
@@ -830,20 +1028,20 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
         fan[nt++] = { InP[t[(k + 1) % 3]], InP[t[(k + 2) % 3]], f };
       }
       int used[4 * MaxFan], nused = 0;
-      ++RFans;
+      ++s.RFans;
       const double b = fanBound(
         q, InP[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
         used, nused);
       if (nused > 0)
       {
-        RFanWins += b <= limit;
+        s.RFanWins += b <= limit;
         upper = std::min(upper, b);
       }
     }
   }
   // The piece spans several input faces: the prism bound over the patch under it.
   if (!(upper <= limit && upper <= enough) && pc.Lower <= limit)
-    upper = std::min(upper, prismBound(q, pc.I, upper));
+    upper = std::min(upper, prismBound(q, pc.I, upper, lane));
   pc.Upper = upper;
 }
 
@@ -863,20 +1061,21 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol) const
 // rounding hide a fold and certify 7e-9 where the distance is 0.4; TestCoreRemesh has the case).
 // Returns Inf when it does not apply or its bound exceeds `stop`.
 constexpr int MaxPatch = 48;
-double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) const
+double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int lane) const
 {
+  Scratch& s = Sc[lane];
   const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
   if (!(n.squaredNorm() > 0) || !std::isfinite(n.squaredNorm()))
     return Inf;
-  ++RPrisms;
-  if (PatchStampNow == std::numeric_limits<int>::max())
+  ++s.RPrisms;
+  if (s.PatchStampNow == std::numeric_limits<int>::max())
   {
-    std::fill(PatchStamp.begin(), PatchStamp.end(), 0);
-    PatchStampNow = 0;
+    std::fill(s.PatchStamp.begin(), s.PatchStamp.end(), 0);
+    s.PatchStampNow = 0;
   }
   const int seeds[3] = { ci[0].F, ci[1].F, ci[2].F };
-  auto& patch = PatchFaces;
-  if (!prismPatch(q, n, InP, InT, InAdj, seeds, 3, MaxPatch, patch, PatchStamp, ++PatchStampNow))
+  auto& patch = s.PatchFaces;
+  if (!prismPatch(q, n, InP, InT, InAdj, seeds, 3, MaxPatch, patch, s.PatchStamp, ++s.PatchStampNow))
     return Inf;
   double b = 0;
   bool any = false;
@@ -895,16 +1094,17 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop) con
   }
   if (!any)
     return Inf;
-  ++RPrismWins;
+  ++s.RPrismWins;
   return b;
 }
 
 double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
-  const VInfo& ib, const VInfo& ic, double limit, double tol) const
+  const VInfo& ib, const VInfo& ic, double limit, double tol, int lane) const
 {
+  Scratch& s = Sc[lane];
   // best first: a heap of (upper bound, piece index into the pool)
-  auto& pool = RPool;
-  auto& heap = RHeap;
+  auto& pool = s.RPool;
+  auto& heap = s.RHeap;
   pool.clear();
   heap.clear();
   auto less = [](const std::pair<double, int>& x, const std::pair<double, int>& y) {
@@ -919,8 +1119,8 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
   root.I[1] = ib;
   root.I[2] = ic;
   root.Depth = 0;
-  evalRemeshPiece(root, limit, tol);
-  ++RCalls;
+  evalRemeshPiece(root, limit, tol, lane);
+  ++s.RCalls;
 
   double lower = root.Lower;
   heap.emplace_back(root.Upper, 0);
@@ -930,21 +1130,21 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     const RPiece& top = pool[heap.front().second];
     if (lower > limit)
     {
-      ++RViol;
+      ++s.RViol;
       return lower; // a point of the face is provably farther than the limit
     }
     if (top.Upper <= limit && top.Upper - lower <= tol)
       return top.Upper;
     if (top.Depth >= Opt.certifyDepth || budget <= 0)
     {
-      ++RExhaust;
+      ++s.RExhaust;
       return top.Upper;
     }
     std::pop_heap(heap.begin(), heap.end(), less);
     const RPiece pc = pool[heap.back().second];
     heap.pop_back();
     budget -= 1;
-    RSplits += 1;
+    s.RSplits += 1;
     // longest-edge bisection: slivers become well-shaped pieces instead of smaller slivers
     int e = 0;
     double best = -1;
@@ -959,7 +1159,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     }
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
-    const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F);
+    const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F, true, lane);
     for (int k = 0; k < 2; ++k)
     {
       pool.emplace_back();
@@ -971,7 +1171,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
         ch.I[j] = corner[j] < 0 ? im : pc.I[corner[j]];
       }
       ch.Depth = pc.Depth + 1;
-      evalRemeshPiece(ch, limit, tol);
+      evalRemeshPiece(ch, limit, tol, lane);
       lower = std::max(lower, ch.Lower);
       heap.emplace_back(ch.Upper, static_cast<int>(pool.size()) - 1);
       std::push_heap(heap.begin(), heap.end(), less);
@@ -995,8 +1195,9 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // input face under hundreds of small remesh faces was measured at 2 million entries per
 // certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-  std::vector<int>& witnesses, bool sharedRows)
+  std::vector<int>& witnesses, int lane, bool sharedRows)
 {
+  Scratch& s = Sc[lane];
   const int nc = static_cast<int>(cands.size());
   witnesses.clear();
   if (nc == 0)
@@ -1007,34 +1208,34 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
   // bounding sphere at the root, and at a midpoint the parent corners' entries minus the distance to
   // them.
   auto entry = [&](const Cand& c, const Vec3& x, double lb) {
-    ++IEntries;
+    ++s.Entries;
     if (lb > limit)
       return lb;
-    ++IExact;
+    ++s.Exact;
     return c.distance(x);
   };
   // root corners: full rows, shared between the input faces of one certify() call (sharedRows)
   const auto& T = InT[t];
-  RootRows.resize(3 * static_cast<size_t>(nc));
+  s.RootRows.resize(3 * static_cast<size_t>(nc));
   for (int j = 0; j < 3; ++j)
   {
     const int v = T[j];
-    double* row = &RootRows[j * static_cast<size_t>(nc)];
+    double* row = &s.RootRows[j * static_cast<size_t>(nc)];
     if (sharedRows)
     {
-      if (VRowStamp.size() != InP.size())
+      if (s.VRowStamp.size() != InP.size())
       {
-        VRowStamp.assign(InP.size(), 0);
-        VRowOffset.assign(InP.size(), 0);
+        s.VRowStamp.assign(InP.size(), 0);
+        s.VRowOffset.assign(InP.size(), 0);
       }
-      if (VRowBase != VRowNow)
+      if (s.VRowBase != VRowNow)
       {
-        VRowBase = VRowNow;
-        VRowData.clear();
+        s.VRowBase = VRowNow;
+        s.VRowData.clear();
       }
-      if (VRowStamp[v] == VRowNow)
+      if (s.VRowStamp[v] == VRowNow)
       {
-        std::copy_n(VRowData.begin() + VRowOffset[v], nc, row);
+        std::copy_n(s.VRowData.begin() + s.VRowOffset[v], nc, row);
         continue;
       }
     }
@@ -1044,36 +1245,36 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     if (sharedRows)
     {
       // first use of this corner in this certify() call: keep its row
-      VRowOffset[v] = static_cast<int>(VRowData.size());
-      VRowData.insert(VRowData.end(), row, row + nc);
-      VRowStamp[v] = VRowNow;
+      s.VRowOffset[v] = static_cast<int>(s.VRowData.size());
+      s.VRowData.insert(s.VRowData.end(), row, row + nc);
+      s.VRowStamp[v] = VRowNow;
     }
   }
-  if (RootIdx.size() < static_cast<size_t>(nc))
+  if (s.RootIdx.size() < static_cast<size_t>(nc))
   {
-    const int old = static_cast<int>(RootIdx.size());
-    RootIdx.resize(nc);
+    const int old = static_cast<int>(s.RootIdx.size());
+    s.RootIdx.resize(nc);
     for (int i = old; i < nc; ++i)
-      RootIdx[i] = i;
+      s.RootIdx[i] = i;
   }
-  PIdx.clear();
-  PVal.clear();
-  FanWit.clear();
+  s.PIdx.clear();
+  s.PVal.clear();
+  s.FanWit.clear();
   const Vec3 faceNormal3 = (InP[T[1]] - InP[T[0]]).cross(InP[T[2]] - InP[T[0]]);
   const bool haveNormal =
     faceNormal3.squaredNorm() > 0 && std::isfinite(faceNormal3.squaredNorm());
   // A piece with corners q, from the parent's subset idx[0..n) and its entries src[j][k] at the
-  // piece's corner j: bounds, witnesses and the kept subset (appended to PIdx / PVal).
+  // piece's corner j: bounds, witnesses and the kept subset (appended to s.PIdx / s.PVal).
   auto makePiece = [&](IPiece& pc, const Vec3 q[3], const double* const src[3], const int* idx,
                      int n, int stride) {
     for (int j = 0; j < 3; ++j)
       pc.Q[j] = q[j];
     const double cover = coverRadius(q[0], q[1], q[2]);
-    if (PIdx.capacity() < PIdx.size() + n)
-      PIdx.reserve(std::max(2 * PIdx.capacity(), PIdx.size() + n));
-    if (PVal.capacity() < PVal.size() + 3 * static_cast<size_t>(n))
-      PVal.reserve(std::max(2 * PVal.capacity(), PVal.size() + 3 * static_cast<size_t>(n)));
-    pc.Off = static_cast<int>(PIdx.size());
+    if (s.PIdx.capacity() < s.PIdx.size() + n)
+      s.PIdx.reserve(std::max(2 * s.PIdx.capacity(), s.PIdx.size() + n));
+    if (s.PVal.capacity() < s.PVal.size() + 3 * static_cast<size_t>(n))
+      s.PVal.reserve(std::max(2 * s.PVal.capacity(), s.PVal.size() + 3 * static_cast<size_t>(n)));
+    pc.Off = static_cast<int>(s.PIdx.size());
     pc.FanOff = pc.FanN = 0;
     double m[3] = { Inf, Inf, Inf };
     int arg[3] = { 0, 0, 0 }, argK[3] = { 0, 0, 0 };
@@ -1109,12 +1310,12 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       }
       if (std::min({ a, b, c }) - cover > limit)
         continue; // above the limit everywhere on the piece
-      PIdx.push_back(i);
-      PVal.push_back(a);
-      PVal.push_back(b);
-      PVal.push_back(c);
+      s.PIdx.push_back(i);
+      s.PVal.push_back(a);
+      s.PVal.push_back(b);
+      s.PVal.push_back(c);
     }
-    pc.N = static_cast<int>(PIdx.size()) - pc.Off;
+    pc.N = static_cast<int>(s.PIdx.size()) - pc.Off;
     const double lower = std::max({ m[0], m[1], m[2] });
     const double lip = lower + cover;
     pc.Lower = lower;
@@ -1214,34 +1415,34 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         }
         if (!ok)
           continue;
-        ++IFans;
+        ++s.Fans;
         int used[4 * MaxFan], nused = 0;
         const double bnd = fanBound(
           q, v, faceNormal3, fan, nt, [&](int id, const Vec3& x) { return cands[id].distance(x); },
           limit, used, nused);
-        IFanWins += nused > 0 && bnd <= limit;
+        s.FanWins += nused > 0 && bnd <= limit;
         if (nused > 0 && bnd < pc.Upper)
         {
           pc.Upper = bnd;
           pc.W[0] = pc.W[1] = pc.W[2] = used[0];
-          pc.FanOff = static_cast<int>(FanWit.size());
+          pc.FanOff = static_cast<int>(s.FanWit.size());
           pc.FanN = nused;
-          FanWit.insert(FanWit.end(), used, used + nused);
+          s.FanWit.insert(s.FanWit.end(), used, used + nused);
         }
       }
     }
   };
   auto less = [](const IPiece& x, const IPiece& y) { return x.Upper < y.Upper; };
-  auto& heap = IHeap;
+  auto& heap = s.Heap;
   heap.clear();
   IPiece root;
   {
     const Vec3 q[3] = { InP[T[0]], InP[T[1]], InP[T[2]] };
-    const double* src[3] = { &RootRows[0], &RootRows[nc], &RootRows[2 * static_cast<size_t>(nc)] };
+    const double* src[3] = { &s.RootRows[0], &s.RootRows[nc], &s.RootRows[2 * static_cast<size_t>(nc)] };
     root.Depth = 0;
-    makePiece(root, q, src, RootIdx.data(), nc, 1);
+    makePiece(root, q, src, s.RootIdx.data(), nc, 1);
   }
-  ++ICalls;
+  ++s.Calls;
   double lower = root.Lower;
   heap.push_back(root);
   int budget = PieceBudget;
@@ -1261,7 +1462,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     const IPiece pc = heap.back();
     heap.pop_back();
     budget -= 1;
-    ++ISplits;
+    ++s.Splits;
     int e = 0;
     double best = -1;
     for (int k = 0; k < 3; ++k)
@@ -1276,23 +1477,23 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 mid = 0.5 * (pc.Q[i0] + pc.Q[i1]);
     const double half = 0.5 * std::sqrt(best);
-    // the midpoint's entries for the parent's subset; the parent's stay where they are (PVal only
+    // the midpoint's entries for the parent's subset; the parent's stay where they are (s.PVal only
     // grows within this call, and its storage is reserved before the children are appended)
-    // (stored with the stride of PVal, 3)
-    MidVal.resize(3 * static_cast<size_t>(pc.N));
-    const int* idx = &PIdx[pc.Off];
-    const double* pv = &PVal[3 * static_cast<size_t>(pc.Off)];
+    // (stored with the stride of s.PVal, 3)
+    s.MidVal.resize(3 * static_cast<size_t>(pc.N));
+    const int* idx = &s.PIdx[pc.Off];
+    const double* pv = &s.PVal[3 * static_cast<size_t>(pc.Off)];
     for (int k = 0; k < pc.N; ++k)
-      MidVal[3 * k] = entry(cands[idx[k]], mid, std::max(pv[3 * k + i0], pv[3 * k + i1]) - half);
-    if (PIdx.capacity() < PIdx.size() + 2 * static_cast<size_t>(pc.N))
-      PIdx.reserve(std::max(2 * PIdx.capacity(), PIdx.size() + 2 * static_cast<size_t>(pc.N)));
-    if (PVal.capacity() < PVal.size() + 6 * static_cast<size_t>(pc.N))
-      PVal.reserve(std::max(2 * PVal.capacity(), PVal.size() + 6 * static_cast<size_t>(pc.N)));
-    idx = &PIdx[pc.Off];
-    pv = &PVal[3 * static_cast<size_t>(pc.Off)];
+      s.MidVal[3 * k] = entry(cands[idx[k]], mid, std::max(pv[3 * k + i0], pv[3 * k + i1]) - half);
+    if (s.PIdx.capacity() < s.PIdx.size() + 2 * static_cast<size_t>(pc.N))
+      s.PIdx.reserve(std::max(2 * s.PIdx.capacity(), s.PIdx.size() + 2 * static_cast<size_t>(pc.N)));
+    if (s.PVal.capacity() < s.PVal.size() + 6 * static_cast<size_t>(pc.N))
+      s.PVal.reserve(std::max(2 * s.PVal.capacity(), s.PVal.size() + 6 * static_cast<size_t>(pc.N)));
+    idx = &s.PIdx[pc.Off];
+    pv = &s.PVal[3 * static_cast<size_t>(pc.Off)];
     const Vec3 q0[3] = { pc.Q[i0], mid, pc.Q[i2] }, q1[3] = { mid, pc.Q[i1], pc.Q[i2] };
-    const double* s0[3] = { pv + i0, MidVal.data(), pv + i2 };
-    const double* s1[3] = { MidVal.data(), pv + i1, pv + i2 };
+    const double* s0[3] = { pv + i0, s.MidVal.data(), pv + i2 };
+    const double* s1[3] = { s.MidVal.data(), pv + i1, pv + i2 };
     IPiece ch[2];
     makePiece(ch[0], q0, s0, idx, pc.N, 3);
     makePiece(ch[1], q1, s1, idx, pc.N, 3);
@@ -1311,7 +1512,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     for (int w : pc.W)
       witnesses.push_back(cands[w].Ref);
     for (int k = 0; k < pc.FanN; ++k)
-      witnesses.push_back(cands[FanWit[pc.FanOff + k]].Ref);
+      witnesses.push_back(cands[s.FanWit[pc.FanOff + k]].Ref);
   }
   std::sort(witnesses.begin(), witnesses.end());
   witnesses.erase(std::unique(witnesses.begin(), witnesses.end()), witnesses.end());
@@ -1413,30 +1614,34 @@ bool Remesher::crossedBefore(const Proposal& p, int g, double eps) const
 // that face already.
 bool Remesher::crossesOtherFaces(const Proposal& p)
 {
-  ++FaceStampNow;
+  // (its own stamps: it runs as a task of certify(), beside others)
+  CrossScratch& x = Cross;
+  if (x.Stamp.size() < FaceStamp.size())
+    x.Stamp.resize(FaceStamp.size(), 0);
+  const int own = ++x.StampNow;
   for (int f : p.OldFaces)
-    FaceStamp[f] = FaceStampNow;
+    x.Stamp[f] = own;
   for (const auto& t : p.Tris)
   {
     const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
     const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
       (tp[0] - tp[2]).squaredNorm() });
     const double eps = 1e-12 * scale * std::sqrt(scale);
-    gridCells(tp[0], tp[1], tp[2], TmpKeys);
+    gridCells(tp[0], tp[1], tp[2], x.Keys);
     const Vec3 lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]), hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
-    ++TestStampNow;
-    if (static_cast<int>(TestStamp.size()) < M.faceCapacity())
-      TestStamp.resize(M.faceCapacity(), 0);
-    for (uint64_t k : TmpKeys)
+    ++x.TestStampNow;
+    if (static_cast<int>(x.TestStamp.size()) < M.faceCapacity())
+      x.TestStamp.resize(M.faceCapacity(), 0);
+    for (uint64_t k : x.Keys)
     {
       auto it = Grid.find(k);
       if (it == Grid.end())
         continue;
       for (int g : it->second)
       {
-        if (FaceStamp[g] == FaceStampNow || TestStamp[g] == TestStampNow || M.isDeletedFace(g))
+        if (x.Stamp[g] == own || x.TestStamp[g] == x.TestStampNow || M.isDeletedFace(g))
           continue;
-        TestStamp[g] = TestStampNow; // a face in several cells is tested once
+        x.TestStamp[g] = x.TestStampNow; // a face in several cells is tested once
         auto gv = M.faceVertices(g);
         {
           const Vec3 &a = M.position(gv[0]), &b = M.position(gv[1]), &c = M.position(gv[2]);
@@ -1490,7 +1695,8 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   c.TriBound.assign(p.Tris.size(), 0.0);
   c.Affected.clear();
   c.AffectedBound.clear();
-  c.Witnesses.clear();
+  // (c.Witnesses keeps its vectors for their storage: quickInputFaces() sizes it, and every entry
+  // of a certificate that succeeds is written)
   if (p.Moved != Invalid)
   {
     c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F);
@@ -1545,21 +1751,6 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     }
   }
   lap(2);
-  // remesh -> input
-  for (size_t k = 0; k < p.Tris.size(); ++k)
-  {
-    const auto& t = p.Tris[k];
-    double b = boundRemeshTriangle(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), info(t.V[0]),
-      info(t.V[1]), info(t.V[2]), Delta, Inf);
-    if (b > Delta)
-    {
-      ++FailR2I;
-      lap(3);
-      return false;
-    }
-    c.TriBound[k] = b;
-  }
-  lap(3);
   // input -> remesh: the input faces whose witnesses are removed or changed
   ++InStampNow;
   for (int f : p.OldFaces)
@@ -1575,26 +1766,85 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       c.Affected.push_back(t);
     }
   }
-  if (!c.Affected.empty() && !certifyInputFaces(p, c))
-    return false;
-  lap(4);
-  // Geometry, global part, last: it is the most expensive test that rarely fails.
-  const bool crosses = crossesOtherFaces(p);
-  lap(1);
-  if (crosses)
+  // What is left are independent bounds and tests: each new triangle against the input (remesh to
+  // input), each affected input face against the candidates, and the global geometry test (no
+  // crossing). They run as tasks (TaskLanes, Options::threads); each writes its own slot of the
+  // certificate, so the decision and the certificate do not depend on the number of threads or on
+  // which thread ran what. A failed task fails the proposal; the tasks not started then are skipped.
+  // The input faces' candidates are made by the first task that needs them (the others wait).
+  // Task order: on one thread the cheap failures first (triangles, input faces, crossing); on
+  // more, the longest tasks first for the balance (crossing, triangles, input faces, these
+  // InputFacesPerTask to a task, most being quick).
+  const int nr = static_cast<int>(p.Tris.size()), na = static_cast<int>(c.Affected.size());
+  const int nc = (na + InputFacesPerTask - 1) / InputFacesPerTask, nt = nr + nc + 1;
+  const bool oneLane = Lanes->lanes() == 1;
+  std::fill(c.TriBound.begin(), c.TriBound.end(), Inf);
+  std::atomic<int> prepared{ 0 }; // 0 not yet, 1 being made, 2 made, 3 failed (threw)
+  auto prepare = [&]() {
+    int state = prepared.load();
+    if (state == 0 && prepared.compare_exchange_strong(state, 1))
+    {
+      try
+      {
+        prepareInputFaces(p, c);
+      }
+      catch (...)
+      {
+        prepared = 3;
+        throw;
+      }
+      prepared = 2;
+      return true;
+    }
+    while ((state = prepared.load()) == 1)
+      cpuRelax();
+    return state == 2;
+  };
+  const bool ok = Lanes->run(nt, [&](int j, int lane) {
+    const int k = oneLane ? j : (j == 0 ? nt - 1 : j - 1); // (k: the one-lane order)
+    if (k < nr)
+    {
+      const auto& t = p.Tris[k];
+      c.TriBound[k] = boundRemeshTriangle(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]),
+        info(t.V[0]), info(t.V[1]), info(t.V[2]), Delta, Inf, lane);
+      return c.TriBound[k] <= Delta;
+    }
+    if (k < nr + nc)
+    {
+      if (!prepare())
+        return false;
+      const int first = (k - nr) * InputFacesPerTask;
+      for (int i = first; i < std::min(na, first + InputFacesPerTask); ++i)
+        if (!certifyInputFace(p, c, i, lane))
+          return false;
+      return true;
+    }
+    return !crossesOtherFaces(p);
+  });
+  lap(3);
+  if (!ok)
   {
-    ++FailCrossing;
-    return false;
+    // (for the trace: the first kind of test that failed, in the order of the sequential run)
+    bool r2i = false, i2r = false;
+    for (double b : c.TriBound)
+      r2i = r2i || b > Delta;
+    for (double b : c.AffectedBound)
+      i2r = i2r || b > Delta;
+    ++(r2i ? FailR2I : i2r ? FailI2R : FailCrossing);
   }
-  return true;
+  return ok;
 }
 
-// Input-to-remesh part of certify(): the input faces c.Affected, against the new triangles and the
-// faces around the patch.
-bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
+// Input-to-remesh part of certify(), in its first input-face task: the candidates of the affected
+// input faces' certificates, the new triangles and the unchanged faces around the patch
+// (CertBase), and with every outside witness too (CertAll). It runs beside the triangle and crossing tasks of the same batch: it writes FaceStamp, TmpFaces,
+// CertBase, CertAll, VRowNow and c's input-face slots, which those tasks do not read.
+void Remesher::prepareInputFaces(const Proposal& p, Certificate& c)
 {
   std::sort(c.Affected.begin(), c.Affected.end());
-  // candidates: the new triangles and the unchanged faces around the patch
+  // (NaN until a task writes it: the trace's failure count reads it)
+  c.AffectedBound.assign(c.Affected.size(), std::numeric_limits<double>::quiet_NaN());
+  c.Witnesses.resize(c.Affected.size());
   std::vector<Cand>& base = CertBase;
   base.clear();
   for (size_t k = 0; k < p.Tris.size(); ++k)
@@ -1603,89 +1853,75 @@ bool Remesher::certifyInputFaces(const Proposal& p, Certificate& c)
     base.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
   }
   ++FaceStampNow;
-  const int ringStamp = FaceStampNow;
+  RingStamp = FaceStampNow;
   for (int f : p.OldFaces)
-    FaceStamp[f] = ringStamp;
+    FaceStamp[f] = RingStamp;
   for (const auto& t : p.Tris)
     for (int v : t.V)
-      addFacesAround(v, ringStamp, base);
+      addFacesAround(v, RingStamp, base);
+  // one candidate list for all affected faces (the patch and every outside witness), so that the
+  // distance rows of their shared corners are computed once (per thread)
   std::vector<Cand>& all = CertAll;
-  std::vector<int>& wit = CertWit;
-  bool allReady = false;
-  for (int t : c.Affected)
-  {
-    // Quick certificate: one candidate within the bound of all three corners bounds the whole face
-    // (the distance to a triangle is convex). It is the root test of boundInputTriangle without the
-    // full distance rows; tried first on what replaces the face's witnesses, then on the patch.
-    const auto& T = InT[t];
-    double quick = Inf;
-    int quickRef = 0;
-    auto covers = [&](const Vec3& A, const Vec3& B, const Vec3& C, int ref) {
-      double m = 0;
-      for (int j = 0; j < 3; ++j)
+  all = base;
+  ++FaceStampNow;
+  for (int u : c.Affected)
+    for (int w : InWit[u])
+      if (FaceStamp[w] != RingStamp && FaceStamp[w] != FaceStampNow)
       {
-        m = std::max(m, distanceToTriangle(InP[T[j]], A, B, C));
-        if (m > Delta)
-          return false;
+        FaceStamp[w] = FaceStampNow;
+        auto fv = M.faceVertices(w);
+        all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
       }
-      quick = m;
-      quickRef = ref;
-      return true;
-    };
-    auto coversBase = [&](const Cand& b) { return covers(b.A, b.B, b.C, b.Ref); }; // (once per face: unprepared)
-    bool found = false;
-    for (int w : InWit[t])
+  ++VRowNow;
+}
+
+// The certificate of the affected input face c.Affected[i] (a task of certify()).
+bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int lane)
+{
+  const int t = c.Affected[i];
+  // Quick certificate: one candidate within the bound of all three corners bounds the whole face
+  // (the distance to a triangle is convex). It is the root test of boundInputTriangle without the
+  // full distance rows, tried on what replaces the face's witnesses.
+  const auto& T = InT[t];
+  auto covers = [&](const Vec3& A, const Vec3& B, const Vec3& C, int ref) {
+    double m = 0;
+    for (int j = 0; j < 3; ++j)
     {
-      if (FaceStamp[w] != ringStamp)
-      {
-        auto fv = M.faceVertices(w); // unchanged face away from the patch
-        if ((found = covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w)))
-          break;
-        continue;
-      }
-      for (const auto& b : base) // the face itself, or the new triangle that keeps its id
-        if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
-        {
-          found = coversBase(b);
-          break;
-        }
-      if (found)
-        break;
+      m = std::max(m, distanceToTriangle(InP[T[j]], A, B, C));
+      if (m > Delta)
+        return false;
     }
-    if (found)
+    c.AffectedBound[i] = m;
+    c.Witnesses[i].assign(1, ref);
+    return true;
+  };
+  const std::vector<Cand>& base = CertBase;
+  for (int w : InWit[t])
+  {
+    if (FaceStamp[w] != RingStamp)
     {
-      ++IQuick;
-      c.AffectedBound.push_back(quick);
-      c.Witnesses.push_back({ quickRef });
+      auto fv = M.faceVertices(w); // unchanged face away from the patch
+      if (covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w))
+      {
+        ++Sc[lane].IQuick;
+        return true;
+      }
       continue;
     }
-    if (!allReady)
-    {
-      // one candidate list for all affected faces (the patch and every outside witness), so that
-      // the distance rows of their shared corners are computed once
-      all = base;
-      ++FaceStampNow;
-      for (int u : c.Affected)
-        for (int w : InWit[u])
-          if (FaceStamp[w] != ringStamp && FaceStamp[w] != FaceStampNow)
-          {
-            FaceStamp[w] = FaceStampNow;
-            auto fv = M.faceVertices(w);
-            all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
-          }
-      ++VRowNow;
-      allReady = true;
-    }
-    double b = boundInputTriangle(t, all, Delta, Inf, wit, true);
-    if (b > Delta)
-    {
-      ++FailI2R;
-      return false;
-    }
-    c.AffectedBound.push_back(b);
-    c.Witnesses.push_back(wit);
+    for (const auto& b : base) // the face itself, or the new triangle that keeps its id
+      if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
+      {
+        if (covers(b.A, b.B, b.C, b.Ref)) // (once per face: unprepared)
+        {
+          ++Sc[lane].IQuick;
+          return true;
+        }
+        break;
+      }
   }
-  return true;
+  const double b = boundInputTriangle(t, CertAll, Delta, Inf, c.Witnesses[i], lane, true);
+  c.AffectedBound[i] = b;
+  return b <= Delta;
 }
 
 void Remesher::commit(const Proposal& p, Certificate& c)
@@ -2630,7 +2866,7 @@ void Remesher::extract()
     for (int w : InWit[t])
       for (int v : M.faceVertices(w))
         addFacesAround(v, FaceStampNow, cands);
-    double b = boundInputTriangle(t, cands, Inf, tol, wit);
+    double b = boundInputTriangle(t, cands, Inf, tol, wit, 0);
     i2r = std::max(i2r, std::min(b, InErr[t]));
   }
   S.outputVertices = static_cast<int>(Res.points.size());
@@ -2656,6 +2892,16 @@ bool Remesher::run()
     return false;
   }
   Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 40);
+  {
+    int threads = Opt.threads;
+    if (threads <= 0)
+      threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 2);
+    threads = std::clamp(threads, 1, MaxThreads);
+    Lanes = std::make_unique<TaskLanes>(threads);
+    S.threads = threads;
+    LockQuery = threads > 1;
+    Sc.resize(threads);
+  }
   if (!setUp())
     return false;
   auto last = t0;
@@ -2666,9 +2912,9 @@ bool Remesher::run()
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
-    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", RCalls, RSplits, RViol, RExhaust, RFans, RFanWins, RPrisms, RPrismWins);
-    std::fprintf(stderr, "   seconds: vertex %.3f crossing %.3f screening %.3f r2i %.3f i2r %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2], PhaseSec[3], PhaseSec[4]);
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", IQuick, ICalls, ISplits, IEntries, IExact, IFans, IFanWins);
+    std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
+    std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", PhaseSec[0], PhaseSec[2], PhaseSec[3]);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::Calls), isum(&Scratch::Splits), isum(&Scratch::Entries), isum(&Scratch::Exact), isum(&Scratch::Fans), isum(&Scratch::FanWins));
     last = now;
   };
   lap("setup");

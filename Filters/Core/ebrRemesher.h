@@ -49,7 +49,9 @@
  * operators together stop at Options::maxOperations. Hence the run ends
  * after finitely many steps whatever the input; hitting a cap is reported in Stats.
  *
- * Determinism: ties are broken by ids, no hashing decides an order, no random numbers.
+ * Determinism: ties are broken by ids, no hashing decides an order, no random numbers. The output
+ * does not depend on Options::threads: an operator's bounds run as separate tasks, each on whichever
+ * thread takes it, and its decision is that all of them hold.
  */
 #ifndef ebrRemesher_h
 #define ebrRemesher_h
@@ -134,6 +136,13 @@ struct Options
   /// Deepest longest-edge bisection when certifying one triangle (at most 2048 bisections per
   /// triangle whatever the depth). Default 24. Range [0, 40].
   int certifyDepth = 24;
+  /// Threads that certify an operator's bounds together (its new triangles, the input faces it
+  /// touches, the crossing test); 0 means the machine's hardware threads, at most 2; at most
+  /// MaxThreads. The result does not depend on it: each bound is computed alone, whichever thread
+  /// runs it. The closest-point query may be called from any of these threads but by one at a
+  /// time (a mutex), so it need not be thread-safe; the progress callback is only called from the
+  /// thread that calls remesh(). Default 0.
+  int threads = 0;
   /// Called now and then with a fraction in [0, 1]; return false to abort (the mesh stays valid).
   std::function<bool(double)> progress;
 };
@@ -149,6 +158,7 @@ struct Stats
   long long simplifyCollapses = 0, collapses = 0, relocations = 0, splits = 0, flips = 0;
   long long finalRelocations = 0, failedFaces = 0, iterations = 0;
   long long coarseningCollapses = 0;
+  int threads = 1; ///< threads the run used (Options::threads resolved)
   bool reachedMinAngle = false;
   bool hitVertexCap = false, hitOperationCap = false, aborted = false;
   bool hitRefinementDepth = false; ///< a split was refused: too many generations of splits at one place (6, up to 14 after escalation)
@@ -174,6 +184,8 @@ struct Result
 /// Sizes remesh() accepts: no coordinate beyond +-MaxCoordinate, a bounding-box diagonal of at least
 /// MinDiagonal (of the points the triangles use).
 constexpr double MaxCoordinate = 1e50;
+/// Most threads Options::threads may ask for.
+constexpr int MaxThreads = 16;
 constexpr double MinDiagonal = 1e-50;
 
 /**

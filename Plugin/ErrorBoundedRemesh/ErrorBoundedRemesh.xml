@@ -225,6 +225,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Expert: threads that certify each operator's bounds together (its new triangles, the
+          input triangles it touches, the self-intersection test); 0 (default) means the machine's
+          hardware threads, at most 2 (more gain little: an operator has a few dozen bounds). The
+          output does not depend on it. The locator is queried by one thread at a time; progress is
+          reported from the calling thread. Range [0, 16].
+        </Documentation>
+      </IntVectorProperty>
+
       <!-- Results of the last run (read-only). The same values are in the output's field data. -->
       <DoubleVectorProperty name="AchievedMinimumAngle"
                             command="GetAchievedMinimumAngle"

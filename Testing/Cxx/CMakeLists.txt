@@ -3,7 +3,7 @@ add_library(ebr_core_for_tests STATIC
   ${PROJECT_SOURCE_DIR}/Filters/Core/ebrMesh.cxx
   ${PROJECT_SOURCE_DIR}/Filters/Core/ebrRemesher.cxx)
 target_include_directories(ebr_core_for_tests PUBLIC ${PROJECT_SOURCE_DIR}/Filters/Core)
-target_link_libraries(ebr_core_for_tests PUBLIC Eigen3::Eigen)
+target_link_libraries(ebr_core_for_tests PUBLIC Eigen3::Eigen Threads::Threads)
 
 foreach(t TestCoreMesh TestCoreRemesh)
   add_executable(${t} ${t}.cxx)
@@ -29,7 +29,6 @@ set_tests_properties(filter.guarantees.spot.theta35 filter.deterministic filter.
   PROPERTIES LABELS "filter" TIMEOUT 900)
 
 # ---- robustness (issue 4): bad input, equivariance, data preservation, faults ---------------------
-find_package(Threads REQUIRED)
 add_executable(TestRobustness TestRobustness.cxx)
 target_compile_definitions(TestRobustness PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
 target_link_libraries(TestRobustness PRIVATE ErrorBoundedRemesh::Filters Threads::Threads

@@ -10,6 +10,8 @@
 #include "ebrRemesher.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <cmath>
 
 using namespace testmeshes;
@@ -215,6 +217,82 @@ TEST_CASE(Deterministic)
   for (size_t i = 0; same && i < a.points.size(); ++i)
     same = a.points[i] == b.points[i];
   CHECK(same);
+}
+
+// A query that counts how many threads are inside it at once: the core may call it from its helper
+// threads, but never from two at a time (Options::threads).
+struct OneAtATimeQuery : ebr::ClosestPointQuery
+{
+  explicit OneAtATimeQuery(const ebr::ClosestPointQuery& q)
+    : Q(q)
+    , Caller(std::this_thread::get_id())
+  {
+  }
+  void closest(const Vec3& p, int& t, double& d2) const override
+  {
+    enter();
+    Q.closest(p, t, d2);
+    --Inside;
+  }
+  void enter() const
+  {
+    if (++Inside != 1)
+      Overlaps = true;
+    ++Calls;
+    if (std::this_thread::get_id() != Caller)
+      ++FromHelpers;
+  }
+  const ebr::ClosestPointQuery& Q;
+  const std::thread::id Caller;
+  mutable std::atomic<int> Inside{ 0 }, Calls{ 0 }, FromHelpers{ 0 };
+  mutable std::atomic<bool> Overlaps{ false };
+};
+
+TEST_CASE(ThreadsDoNotChangeTheResult)
+{
+  // every bound is computed alone, whichever thread runs it: the same output, certificates and
+  // counts with 1, 2 and 3 threads (and the automatic choice)
+  Soup s = uvSphere(32, 16);
+  for (size_t i = 0; i < s.P.size(); ++i)
+    s.P[i] *= 1.0 + 0.01 * std::sin(17.0 * i);
+  ebr::BruteForceQuery bq(s.P, s.T);
+  std::vector<ebr::Result> res;
+  for (int threads : { 1, 2, 3, 0 })
+  {
+    OneAtATimeQuery q(bq);
+    ebr::Options opt;
+    opt.maxError = 0.003 * diagonal(s.P);
+    opt.threads = threads;
+    res.push_back(ebr::remesh(s.P, s.T, q, opt));
+    const auto& r = res.back();
+    CHECK_MSG(r.ok, r.message);
+    CHECK(!q.Overlaps);
+    CHECK(q.Calls > 0);
+    // (the helpers ran tasks: some of their bounds asked the query)
+    if (threads == 1)
+      CHECK(q.FromHelpers == 0);
+    if (threads > 1)
+      CHECK_MSG(q.FromHelpers > 0, std::to_string(q.FromHelpers) + " of " + std::to_string(q.Calls));
+    if (threads > 0)
+      CHECK(r.stats.threads == threads);
+    else
+      CHECK(r.stats.threads >= 1 && r.stats.threads <= 2);
+  }
+  const auto& a = res[0];
+  CHECK(a.stats.simplifyCollapses > 0 && a.stats.splits + a.stats.collapses > 0);
+  for (size_t k = 1; k < res.size(); ++k)
+  {
+    const auto& b = res[k];
+    CHECK(a.points == b.points);
+    CHECK(a.triangles == b.triangles);
+    CHECK(a.faceError == b.faceError);
+    CHECK(a.faceMinAngle == b.faceMinAngle);
+    CHECK(a.stats.maxError == b.stats.maxError);
+    CHECK(a.stats.simplifyCollapses == b.stats.simplifyCollapses && a.stats.collapses == b.stats.collapses &&
+      a.stats.splits == b.stats.splits && a.stats.flips == b.stats.flips &&
+      a.stats.relocations == b.stats.relocations && a.stats.iterations == b.stats.iterations &&
+      a.stats.coarseningCollapses == b.stats.coarseningCollapses);
+  }
 }
 
 TEST_CASE(PerfectMeshIsLeftAlone)

@@ -14,7 +14,7 @@ if(EBR_BUILD_FUZZER)
   set(ebr_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_executable(ebr_fuzz_remesh FuzzRemesh.cxx ${ebr_core_sources})
   target_include_directories(ebr_fuzz_remesh PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
-  target_link_libraries(ebr_fuzz_remesh PRIVATE Eigen3::Eigen)
+  target_link_libraries(ebr_fuzz_remesh PRIVATE Eigen3::Eigen Threads::Threads)
   target_compile_options(ebr_fuzz_remesh PRIVATE ${ebr_sanitizers})
   # Coverage feedback comes from the code under test only: the checks of FuzzRemesh.cxx are
   # sanitized but not coverage-instrumented (their branches are no news about the core, and the

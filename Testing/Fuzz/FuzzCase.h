@@ -17,7 +17,8 @@
 //            more than the input, runs that take seconds under the sanitizers, so they come one time
 //            in eight.
 //   byte 5   certifyDepth = b % 50 - 5 (the core clamps it to [0, 40]); coarsening on where b / 50
-//            is even
+//            is even; 2 threads where b / 100 is odd, else 1 (with flag 64 the second run takes
+//            the other number: the output must not depend on it)
 //   byte 6   b % 32: progress calls before the callback asks to abort (with flag 128); b / 32 - 4: the
 //            power of two of the second run (with flag 64)
 //   raw:     byte n, n % 41 points of 3 bytes ((b - 128) / 8, a lattice: many exact coplanar and
@@ -609,6 +610,7 @@ inline Case decode(const uint8_t* data, size_t size)
     const int b = in.next();
     c.Opt.certifyDepth = b % 50 - 5;
     c.Opt.coarsening = (b / 50) % 2 == 0;
+    c.Opt.threads = (b / 100) % 2 == 1 ? 2 : 1;
   }
   const int ab = in.next();
   c.AbortAfter = (flags & 128) ? ab % 32 : -1;
@@ -630,11 +632,11 @@ inline std::string describe(const Case& c)
   char buf[512];
   std::snprintf(buf, sizeof buf,
     "%s shape %d, %zu points, %zu triangles, %d mutations, scale 2^%d, offset 2^%d; theta %.17g, delta %.17g"
-    " (%s), simplify %d, coarsen %d, flips %d, final %d, guard %.6g, vertex-cap code %d, max ops %lld, depth %d,"
+    " (%s), simplify %d, coarsen %d, threads %d, flips %d, final %d, guard %.6g, vertex-cap code %d, max ops %lld, depth %d,"
     " drop-repeated %d, abort-after %d, twice %d (scaled 2^%d)",
     c.Shape < 0 ? "raw" : "shape", c.Shape, c.P.size(), c.T.size(), c.Mutations, c.ScaleExponent,
     c.OffsetExponent, c.Opt.minAngle, c.DeltaValue, c.Absolute ? "absolute" : "relative",
-    int(c.Opt.initialSimplification), int(c.Opt.coarsening), int(c.Opt.allowFlips),
+    int(c.Opt.initialSimplification), int(c.Opt.coarsening), c.Opt.threads, int(c.Opt.allowFlips),
     int(c.Opt.finalRelocation),
     c.Opt.simplificationAngleGuard, c.VertexCapCode, c.Opt.maxOperations, c.Opt.certifyDepth,
     int(c.DropRepeated), c.AbortAfter, int(c.Twice), c.TwiceShift);

@@ -385,11 +385,12 @@ void runCase(const Case& c)
       abortRequested = false;
       ebr::Options opt2 = opt;
       opt2.maxError = std::ldexp(opt.maxError, c.TwiceShift);
+      opt2.threads = 3 - opt.threads; // (1 <-> 2: the output must not depend on it)
       ebr::BruteForceQuery query2(P2, tris);
       const ebr::Result again = ebr::remesh(P2, tris, query2, opt2);
       FUZZ_CHECK(sameScaledOutput(r, again, c.TwiceShift),
-        "a second run on the input scaled by 2^%d gave another output (%zu vs %zu faces, angle %.17g vs %.17g)",
-        c.TwiceShift, r.triangles.size(), again.triangles.size(), r.stats.outputMinAngle, again.stats.outputMinAngle);
+        "a second run on the input scaled by 2^%d, on %d thread(s), gave another output (%zu vs %zu faces, angle %.17g vs %.17g)",
+        c.TwiceShift, opt2.threads, r.triangles.size(), again.triangles.size(), r.stats.outputMinAngle, again.stats.outputMinAngle);
     }
   }
 }

@@ -6,6 +6,7 @@
 // (glibc mallinfo2: arena plus mmapped blocks) and the resident set size (VmRSS of /proc/self/status).
 //
 //   TestSoak MESH [ITERATIONS=60] [WARMUP=10] [MAX_HEAP_GROWTH_KIB=16] [MAX_RSS_GROWTH_KIB=2048]
+//            [THREADS=1]
 //
 // The heap settles after about ten iterations (allocator bins and VTK's first-use caches fill; measured:
 // +7.5 KiB over iterations 0..10, then within +-100 bytes for 300 iterations).
@@ -13,6 +14,11 @@
 // MAX_HEAP_GROWTH_KIB or the resident set by more than MAX_RSS_GROWTH_KIB, or if the heap grew in more
 // than three quarters of the post-warm-up iterations (a slow steady leak below the threshold), or if a
 // run's output differs from the first run's (the filter is deterministic).
+// THREADS is the filters' NumberOfThreads. It is 1 by default because the core starts its helper
+// threads anew in every run, and glibc's per-thread arenas and caches then keep filling for
+// hundreds of runs: with 2 on sphere_uv, +55 KiB of heap in use by iteration 300 and +10 KiB over
+// the next 500 (+124 KiB of RSS in all), while valgrind finds nothing lost. That is the allocator's,
+// not the filter's, so the default measures the filter alone.
 // Not part of the default test run (label "soak"; scripts/run-soak.sh). Meaningless under
 // AddressSanitizer, whose allocator mallinfo2 does not see; LeakSanitizer covers leaks there.
 #include "vtkErrorBoundedRemesh.h"
@@ -91,13 +97,16 @@ int main(int argc, char* argv[])
   if (argc < 2)
   {
     std::fprintf(stderr,
-      "usage: %s MESH [ITERATIONS=60] [WARMUP=10] [MAX_HEAP_GROWTH_KIB=16] [MAX_RSS_GROWTH_KIB=2048]\n", argv[0]);
+      "usage: %s MESH [ITERATIONS=60] [WARMUP=10] [MAX_HEAP_GROWTH_KIB=16] [MAX_RSS_GROWTH_KIB=2048]"
+      " [THREADS=1]\n",
+      argv[0]);
     return 2;
   }
   const int iterations = argc > 2 ? std::atoi(argv[2]) : 60;
   const int warmup = argc > 3 ? std::atoi(argv[3]) : 10;
   const long long maxHeapGrowth = 1024LL * (argc > 4 ? std::atoll(argv[4]) : 16);
   const long long maxRssGrowth = argc > 5 ? std::atoll(argv[5]) : 2048;
+  const int threads = argc > 6 ? std::atoi(argv[6]) : 1;
   if (iterations < warmup + 2 || warmup < 1)
   {
     std::fprintf(stderr, "need WARMUP >= 1 and ITERATIONS >= WARMUP + 2\n");
@@ -109,13 +118,14 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "%s: no cells read\n", argv[1]);
     return 2;
   }
-  std::printf("soak: %s, %lld points, %lld cells, %d iterations (2 filter runs each), warm-up %d\n", argv[1],
-    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
-    iterations, warmup);
+  std::printf("soak: %s, %lld points, %lld cells, %d iterations (2 filter runs each), warm-up %d, %d thread(s)\n",
+    argv[1], static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(mesh->GetNumberOfCells()), iterations, warmup, threads);
   std::printf("%5s %14s %12s %10s\n", "iter", "heap bytes", "RSS KiB", "output V");
 
   vtkNew<vtkErrorBoundedRemesh> kept;
   kept->SetInputData(mesh);
+  kept->SetNumberOfThreads(threads);
   // Reserved now: growing them in the loop would itself raise the heap in steps (1, 2, 4 KiB...).
   std::vector<long long> heap, rss;
   heap.reserve(iterations);
@@ -131,6 +141,7 @@ int main(int argc, char* argv[])
     {
       vtkNew<vtkErrorBoundedRemesh> fresh;
       fresh->SetInputData(mesh);
+      fresh->SetNumberOfThreads(threads);
       fresh->Update();
       b = outcome(fresh);
     }
