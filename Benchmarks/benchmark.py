@@ -3,10 +3,10 @@
 angle, measured error, time, peak memory).
 
   Benchmarks/benchmark.py --ebremesh build/bin/ebremesh [--meshes DIR] [--meshmetrics PATH]
-                          [--set quick|issue|full] [--out DIR]
+                          [--set quick|issue|full] [--out DIR] [--threads N]
 
 Times are wall-clock seconds of the whole ebremesh process (read, remesh, write); peak memory is the
-process's maximum resident set size (os.wait4). "error" is the filter's own certified two-sided bound;
+process's maximum resident set size (os.wait4); the threads the runs used are printed after the table. "error" is the filter's own certified two-sided bound;
 with --meshmetrics (the independent CGAL-based checker) its certified upper bound and verdict are added.
 Not part of the test suite: timings belong in a table, not in assertions.
 """
@@ -77,6 +77,8 @@ def main():
     ap.add_argument("--out", default="benchmark-out")
     ap.add_argument("--timeout", type=float, default=1800)
     ap.add_argument("--only", default="", help="comma-separated mesh files: run only these of the set")
+    ap.add_argument("--threads", default="", help="ebremesh --threads (default: ebremesh's, the machine's "
+                                                  "hardware threads, at most 2); the outputs do not depend on it")
     ap.add_argument("--hd-error", default="1e-6",
                     help="meshmetrics --hd-error (fraction of the diagonal); our outputs sit close to the bound, "
                          "so 1e-5 often leaves the verdict undecided")
@@ -92,6 +94,7 @@ def main():
     print("|" + "---|" * (header.count("|") - 1))
     sys.stdout.flush()
     only = set(filter(None, args.only.split(",")))
+    threads_used = set()
     for mesh, theta, delta in SETS[args.set]:
         if only and mesh not in only:
             continue
@@ -104,11 +107,13 @@ def main():
         stats = os.path.join(args.out, stem + ".json")
         rc, secs, rss, out, err = run_measured(
             [args.ebremesh, src, dst, "--min-angle", str(theta), "--max-error", str(delta),
-             "--stats", stats, "--quiet"], args.timeout)
+             "--stats", stats, "--quiet"] + (["--threads", args.threads] if args.threads else []), args.timeout)
         if rc != 0:
             print(f"| {mesh} | {theta} | {delta} | failed rc={rc} {err.strip()[:80]} |")
             continue
         s = json.load(open(stats))
+        if s.get("threads") is not None:
+            threads_used.add(int(s["threads"]))
         diag = s["error_bound_abs"] / (delta / 100.0)
         row = (f"| {mesh} | {theta} | {delta} | {int(s['input_vertices'])} | {int(s['output_vertices'])} "
                f"| {int(s['output_faces'])} | {s['achieved_min_angle_deg']:.2f} | "
@@ -135,6 +140,7 @@ def main():
         row += f"| {secs:.2f} | {rss:.0f} |"
         print(row)
         sys.stdout.flush()
+    print(f"\nthreads used: {', '.join(str(t) for t in sorted(threads_used)) or 'unknown'}")
     return 0
 
 

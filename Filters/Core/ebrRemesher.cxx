@@ -428,6 +428,7 @@ private:
   static constexpr int InputFacesPerTask = 4;
   int RingStamp = 0; // prepareInputFaces(): the faces a proposal replaces and those around them
   std::unique_ptr<TaskLanes> Lanes;
+  Certificate Cert; // the operators' certificate (one at a time: no operator runs inside another)
   void addFacesAround(int v, int stamp, std::vector<Cand>& out);
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
@@ -2087,7 +2088,7 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
     }
   }
   Proposal p;
-  Certificate c;
+  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
   // quality constraint of a collapse proposal
   double oldMin = -1; // (computed when first needed)
   auto qualityOk = [&](const Proposal& prop, int hh) {
@@ -2160,7 +2161,7 @@ bool Remesher::tryFlip(int e, double margin)
     return false;
   if (!(newMin > oldMinAngle(p) + margin))
     return false;
-  Certificate c;
+  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
   if (!certify(p, c))
     return false;
   M.flip(e);
@@ -2179,7 +2180,7 @@ bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
   double newMin;
   if (!checkGeometry(p, newMin) || newMin < requiredMin)
     return false;
-  Certificate c;
+  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
   if (!certify(p, c))
     return false;
   M.setPosition(v, target);
