@@ -337,7 +337,7 @@ private:
       drain(seen, lane);
     }
   }
-  static constexpr int SpinsBeforeSleep = 20000;
+  static constexpr int SpinsBeforeSleep = 20000; // (about 0.4 ms of pauses on the project's machine)
   std::vector<std::thread> Helpers;
   // (the claimed word and the done count on their own cache lines: both threads write them)
   alignas(64) std::atomic<uint64_t> Word{ 0 };
