@@ -7,8 +7,9 @@
 # ThreadsDoNotChangeTheResult with 1, 2, 3) and the fuzz-corpus replay (whose cases take 1 or 2
 # threads, and whose second runs take the other number), in BUILD_DIR (default ./build-tsan), then
 # runs them. A data race or another TSan report fails the script (halt_on_error). No VTK: the
-# filter's locator adapter is called under the core's mutex, which TestCoreRemesh checks with a
-# query that fails on overlapping calls.
+# filter's locator adapter is called under the core's mutex; TestCoreRemesh checks that with a
+# query that fails on overlapping calls and answers trianglesNear() as the adapter does (the path
+# where the core reads the candidates after releasing the lock).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build-tsan"}

@@ -24,6 +24,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <system_error>
 #include <mutex>
 #include <thread>
 #include <cstdlib>
@@ -203,6 +204,22 @@ struct Certificate
   VInfo MovedInfo;
 };
 
+// A pause in a spin loop; after `spins` of them, a yield (a waited-for thread may be descheduled:
+// more threads than cores, or another process).
+inline void cpuRelax(int spins = 0)
+{
+  if (spins > 20000)
+  {
+    std::this_thread::yield();
+    return;
+  }
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
 // Tasks of one certify() call on several threads: run(n, task) runs task(j, lane) for j in [0, n),
 // each on whichever thread claims it first, the calling thread included (lane 0; helpers are
 // lanes 1...). A task returns false to fail the batch; the tasks not started then are skipped.
@@ -213,24 +230,31 @@ struct Certificate
 // within tens of microseconds), then asleep on a condition variable. A task is claimed by a
 // compare-and-swap on one word that holds the batch's generation, its number of tasks and the next
 // index, so a helper still leaving one batch cannot claim a task of the next.
-// A pause in a spin loop.
-inline void cpuRelax()
-{
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#else
-  std::this_thread::yield();
-#endif
-}
-
 class TaskLanes
 {
 public:
-  using Task = std::function<bool(int index, int lane)>;
+  // A task: a callable bool(int index, int lane), referred to (not copied) for one run().
+  struct Task
+  {
+    const void* Object;
+    bool (*Call)(const void*, int, int);
+    bool operator()(int index, int lane) const { return Call(Object, index, lane); }
+  };
+  // Starts threads - 1 helpers, fewer if the system refuses a thread (lanes() says how many).
   explicit TaskLanes(int threads)
   {
+    Helpers.reserve(threads > 1 ? threads - 1 : 0); // (no reallocation below: a thread is not moved)
     for (int lane = 1; lane < threads; ++lane)
-      Helpers.emplace_back([this, lane] { helper(lane); });
+    {
+      try
+      {
+        Helpers.emplace_back([this, lane] { helper(lane); });
+      }
+      catch (const std::system_error&)
+      {
+        break; // (no thread was started for this lane)
+      }
+    }
   }
   ~TaskLanes()
   {
@@ -245,9 +269,17 @@ public:
   TaskLanes(const TaskLanes&) = delete;
   TaskLanes& operator=(const TaskLanes&) = delete;
   int lanes() const { return 1 + static_cast<int>(Helpers.size()); }
-  // True if no task failed. Rethrows (on this thread) what a helper's task threw.
-  bool run(int n, const Task& task)
+  // Whether a task of the batch running now has failed (the others may stop early).
+  bool failed() const { return Failed.load(); }
+  // True if no task failed. Rethrows (on this thread) what a helper's task threw (a task that
+  // would have thrown after another failed may have been skipped: then nothing is thrown).
+  template <class F>
+  bool run(int n, const F& f)
   {
+    const Task task{ &f, [](const void* o, int index, int lane) {
+                      return (*static_cast<const F*>(o))(index, lane);
+                    } };
+    Failed = false;
     if (Helpers.empty() || n < 2 || n >= (1 << 20))
     {
       for (int j = 0; j < n; ++j)
@@ -255,7 +287,6 @@ public:
           return false;
       return true;
     }
-    Failed = false;
     Current = &task;
     Done = 0;
     Gen = (Gen + 1) & 0xffffff;
@@ -268,8 +299,8 @@ public:
       Cv.notify_all();
     }
     drain(Gen, 0);
-    while (Done.load() < n)
-      cpuRelax(); // (the last tasks, on helpers)
+    for (int spins = 0; Done.load() < n; ++spins)
+      cpuRelax(spins); // (the last tasks, on helpers)
     Current = nullptr;
     if (Error)
     {
@@ -337,7 +368,7 @@ private:
       drain(seen, lane);
     }
   }
-  static constexpr int SpinsBeforeSleep = 20000; // (about 0.4 ms of pauses on the project's machine)
+  static constexpr int SpinsBeforeSleep = 20000; // (about 0.4 ms of pauses on the project's machine, x86)
   std::vector<std::thread> Helpers;
   // (the claimed word and the done count on their own cache lines: both threads write them)
   alignas(64) std::atomic<uint64_t> Word{ 0 };
@@ -1696,7 +1727,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   c.TriBound.assign(p.Tris.size(), 0.0);
   c.Affected.clear();
   c.AffectedBound.clear();
-  // (c.Witnesses keeps its vectors for their storage: quickInputFaces() sizes it, and every entry
+  // (c.Witnesses keeps its vectors for their storage: prepareInputFaces() sizes it, and every entry
   // of a certificate that succeeds is written)
   if (p.Moved != Invalid)
   {
@@ -1772,6 +1803,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   // crossing). They run as tasks (TaskLanes, Options::threads); each writes its own slot of the
   // certificate, so the decision and the certificate do not depend on the number of threads or on
   // which thread ran what. A failed task fails the proposal; the tasks not started then are skipped.
+  // (A bound is accepted only where it is <= delta: a NaN bound rejects.)
   // The input faces' candidates are made by the first task that needs them (the others wait).
   // Task order: on one thread the cheap failures first (triangles, input faces, crossing); on
   // more, the longest tasks first for the balance (crossing, triangles, input faces, these
@@ -1779,7 +1811,8 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   const int nr = static_cast<int>(p.Tris.size()), na = static_cast<int>(c.Affected.size());
   const int nc = (na + InputFacesPerTask - 1) / InputFacesPerTask, nt = nr + nc + 1;
   const bool oneLane = Lanes->lanes() == 1;
-  std::fill(c.TriBound.begin(), c.TriBound.end(), Inf);
+  std::fill(c.TriBound.begin(), c.TriBound.end(), std::numeric_limits<double>::quiet_NaN()); // (not run)
+  bool crossHit = false;
   std::atomic<int> prepared{ 0 }; // 0 not yet, 1 being made, 2 made, 3 failed (threw)
   auto prepare = [&]() {
     int state = prepared.load();
@@ -1797,8 +1830,8 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       prepared = 2;
       return true;
     }
-    while ((state = prepared.load()) == 1)
-      cpuRelax();
+    for (int spins = 0; (state = prepared.load()) == 1; ++spins)
+      cpuRelax(spins);
     return state == 2;
   };
   const bool ok = Lanes->run(nt, [&](int j, int lane) {
@@ -1816,30 +1849,39 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
         return false;
       const int first = (k - nr) * InputFacesPerTask;
       for (int i = first; i < std::min(na, first + InputFacesPerTask); ++i)
-        if (!certifyInputFace(p, c, i, lane))
-          return false;
+        if (Lanes->failed() || !certifyInputFace(p, c, i, lane))
+          return false; // (another task failed meanwhile: so does the batch)
       return true;
     }
-    return !crossesOtherFaces(p);
+    crossHit = crossesOtherFaces(p);
+    return !crossHit;
   });
   lap(3);
   if (!ok)
   {
-    // (for the trace: the first kind of test that failed, in the order of the sequential run)
+    // (for the trace: the first kind, in the one-lane order, of the tests that ran and failed; on
+    // several lanes more than one may have)
     bool r2i = false, i2r = false;
     for (double b : c.TriBound)
       r2i = r2i || b > Delta;
     for (double b : c.AffectedBound)
       i2r = i2r || b > Delta;
-    ++(r2i ? FailR2I : i2r ? FailI2R : FailCrossing);
+    if (r2i)
+      ++FailR2I;
+    else if (i2r)
+      ++FailI2R;
+    else if (crossHit)
+      ++FailCrossing;
   }
   return ok;
 }
 
 // Input-to-remesh part of certify(), in its first input-face task: the candidates of the affected
 // input faces' certificates, the new triangles and the unchanged faces around the patch
-// (CertBase), and with every outside witness too (CertAll). It runs beside the triangle and crossing tasks of the same batch: it writes FaceStamp, TmpFaces,
-// CertBase, CertAll, VRowNow and c's input-face slots, which those tasks do not read.
+// (CertBase), and with every outside witness too (CertAll). It runs beside the triangle and
+// crossing tasks of the same batch: it writes FaceStamp, FaceStampNow, RingStamp, TmpFaces,
+// CertBase, CertAll, VRowNow, and in c sorts Affected and sizes AffectedBound and Witnesses, none of
+// which those tasks read (the other input-face tasks wait for it).
 void Remesher::prepareInputFaces(const Proposal& p, Certificate& c)
 {
   std::sort(c.Affected.begin(), c.Affected.end());
@@ -2894,11 +2936,15 @@ bool Remesher::run()
   }
   Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 40);
   {
+    // (more threads than the machine has would only spin against each other: at most its hardware
+    // threads, where it tells them)
+    const int hardware = static_cast<int>(std::thread::hardware_concurrency());
     int threads = Opt.threads;
     if (threads <= 0)
-      threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 2);
-    threads = std::clamp(threads, 1, MaxThreads);
+      threads = std::clamp(hardware, 1, 2);
+    threads = std::clamp(threads, 1, std::min(MaxThreads, hardware > 0 ? hardware : MaxThreads));
     Lanes = std::make_unique<TaskLanes>(threads);
+    threads = Lanes->lanes(); // (fewer if the system refused a thread)
     S.threads = threads;
     LockQuery = threads > 1;
     Sc.resize(threads);

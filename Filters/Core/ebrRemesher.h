@@ -137,11 +137,14 @@ struct Options
   /// triangle whatever the depth). Default 24. Range [0, 40].
   int certifyDepth = 24;
   /// Threads that certify an operator's bounds together (its new triangles, the input faces it
-  /// touches, the crossing test); 0 means the machine's hardware threads, at most 2; at most
-  /// MaxThreads. The result does not depend on it: each bound is computed alone, whichever thread
-  /// runs it. The closest-point query may be called from any of these threads but by one at a
-  /// time (a mutex), so it need not be thread-safe; the progress callback is only called from the
-  /// thread that calls remesh(). Default 0.
+  /// touches, the crossing test); 0 or less means the machine's hardware threads, at most 2. More
+  /// than the machine's hardware threads (or MaxThreads) gives that many: more would only spin
+  /// against each other. The output mesh, its per-face arrays and every statistic but
+  /// Stats::threads do not depend on it: each bound is computed alone, whichever thread runs it.
+  /// The closest-point query is then called from any of these threads, by one at a time (a mutex),
+  /// so it need not be thread-safe; a query that must stay on the caller's thread (thread-local
+  /// state) needs threads = 1. The progress callback is only called from the caller's thread.
+  /// Default 0.
   int threads = 0;
   /// Called now and then with a fraction in [0, 1]; return false to abort (the mesh stays valid).
   std::function<bool(double)> progress;

@@ -220,11 +220,14 @@ TEST_CASE(Deterministic)
 }
 
 // A query that counts how many threads are inside it at once: the core may call it from its helper
-// threads, but never from two at a time (Options::threads).
+// threads, but never from two at a time (Options::threads). It answers trianglesNear() too (by brute
+// force), as the filter's locator does, so that the core's path that releases its lock before it
+// reads the candidates runs.
 struct OneAtATimeQuery : ebr::ClosestPointQuery
 {
-  explicit OneAtATimeQuery(const ebr::ClosestPointQuery& q)
+  OneAtATimeQuery(const ebr::ClosestPointQuery& q, const Soup& s)
     : Q(q)
+    , S(s)
     , Caller(std::this_thread::get_id())
   {
   }
@@ -233,6 +236,20 @@ struct OneAtATimeQuery : ebr::ClosestPointQuery
     enter();
     Q.closest(p, t, d2);
     --Inside;
+  }
+  bool trianglesNear(const Vec3& p, double radius, std::vector<int>& ids) const override
+  {
+    enter();
+    ++NearCalls;
+    ids.clear();
+    for (size_t i = 0; i < S.T.size(); ++i)
+    {
+      const auto& t = S.T[i];
+      if (ebr::distanceToTriangle(p, S.P[t[0]], S.P[t[1]], S.P[t[2]]) <= radius)
+        ids.push_back(static_cast<int>(i));
+    }
+    --Inside;
+    return true;
   }
   void enter() const
   {
@@ -243,15 +260,16 @@ struct OneAtATimeQuery : ebr::ClosestPointQuery
       ++FromHelpers;
   }
   const ebr::ClosestPointQuery& Q;
+  const Soup& S;
   const std::thread::id Caller;
-  mutable std::atomic<int> Inside{ 0 }, Calls{ 0 }, FromHelpers{ 0 };
+  mutable std::atomic<int> Inside{ 0 }, Calls{ 0 }, FromHelpers{ 0 }, NearCalls{ 0 };
   mutable std::atomic<bool> Overlaps{ false };
 };
 
 TEST_CASE(ThreadsDoNotChangeTheResult)
 {
   // every bound is computed alone, whichever thread runs it: the same output, certificates and
-  // counts with 1, 2 and 3 threads (and the automatic choice)
+  // counts with 1, 2 and 3 threads (at most the machine's) and the automatic choice
   Soup s = uvSphere(32, 16);
   for (size_t i = 0; i < s.P.size(); ++i)
     s.P[i] *= 1.0 + 0.01 * std::sin(17.0 * i);
@@ -259,7 +277,7 @@ TEST_CASE(ThreadsDoNotChangeTheResult)
   std::vector<ebr::Result> res;
   for (int threads : { 1, 2, 3, 0 })
   {
-    OneAtATimeQuery q(bq);
+    OneAtATimeQuery q(bq, s);
     ebr::Options opt;
     opt.maxError = 0.003 * diagonal(s.P);
     opt.threads = threads;
@@ -267,16 +285,18 @@ TEST_CASE(ThreadsDoNotChangeTheResult)
     const auto& r = res.back();
     CHECK_MSG(r.ok, r.message);
     CHECK(!q.Overlaps);
-    CHECK(q.Calls > 0);
+    CHECK(q.Calls > 0 && q.NearCalls > 0);
     // (the helpers ran tasks: some of their bounds asked the query)
     if (threads == 1)
       CHECK(q.FromHelpers == 0);
-    if (threads > 1)
+    if (r.stats.threads > 1)
       CHECK_MSG(q.FromHelpers > 0, std::to_string(q.FromHelpers) + " of " + std::to_string(q.Calls));
+    const int hardware = static_cast<int>(std::thread::hardware_concurrency());
+    const int most = hardware > 0 ? hardware : ebr::MaxThreads;
     if (threads > 0)
-      CHECK(r.stats.threads == threads);
+      CHECK_MSG(r.stats.threads == std::min(threads, most), std::to_string(r.stats.threads));
     else
-      CHECK(r.stats.threads >= 1 && r.stats.threads <= 2);
+      CHECK(r.stats.threads >= 1 && r.stats.threads <= std::min(2, most));
   }
   const auto& a = res[0];
   CHECK(a.stats.simplifyCollapses > 0 && a.stats.splits + a.stats.collapses > 0);
