@@ -628,6 +628,7 @@ private:
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
+  bool oldFacesCross(const Proposal& p, double eps) const;
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
   // line of its own, as the other tasks' scratch)
   struct alignas(64) CrossScratch
@@ -1691,6 +1692,73 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
         if (trianglesCross(tp, up, eps) && !crossedBefore(p, g, eps))
           return true;
       }
+    }
+  }
+  // The new triangles among themselves: the faces of one vertex's star that share no edge can
+  // cross when the star is folded (a relocation in a valence-4 star of a curved surface did it,
+  // found by the fuzzer: each new normal stayed within checkGeometry()'s limit of its own old one).
+  // The grid loop above skips them, as they replace faces of the patch.
+  const int nt = static_cast<int>(p.Tris.size());
+  for (int i = 0; i < nt; ++i)
+  {
+    const auto& t = p.Tris[i];
+    const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
+    const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
+      (tp[0] - tp[2]).squaredNorm() });
+    const double eps = 1e-12 * scale * std::sqrt(scale);
+    const Vec3 lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]), hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    for (int j = i + 1; j < nt; ++j)
+    {
+      const auto& u = p.Tris[j];
+      int shared = 0, st = -1, su = -1; // (st, su: the corners of a shared vertex)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          if (t.V[a] == u.V[b])
+          {
+            ++shared;
+            st = a;
+            su = b;
+          }
+      if (shared >= 2)
+        continue; // neighbours across an edge: the fold-over test's
+      const Vec3 up[3] = { pos(p, u.V[0]), pos(p, u.V[1]), pos(p, u.V[2]) };
+      const Vec3 ulo = up[0].cwiseMin(up[1]).cwiseMin(up[2]), uhi = up[0].cwiseMax(up[1]).cwiseMax(up[2]);
+      if ((ulo.array() > hi.array()).any() || (uhi.array() < lo.array()).any())
+        continue;
+      // Faces of one star share its centre: an edge from there starts on the other face's plane and
+      // cannot cross it properly, so only the edges opposite the centre are tested.
+      const bool cross = shared == 0
+        ? trianglesCross(tp, up, eps)
+        : segmentCrossesTriangle(tp[(st + 1) % 3], tp[(st + 2) % 3], up[0], up[1], up[2], eps) ||
+          segmentCrossesTriangle(up[(su + 1) % 3], up[(su + 2) % 3], tp[0], tp[1], tp[2], eps);
+      if (cross && !oldFacesCross(p, eps))
+        return true;
+    }
+  }
+  return false;
+}
+
+// True if two of the faces a proposal replaces, sharing no edge, cross each other: a crossing among
+// its new triangles is then the input's own (an input that intersects itself within one star).
+bool Remesher::oldFacesCross(const Proposal& p, double eps) const
+{
+  const int n = static_cast<int>(p.OldFaces.size());
+  for (int i = 0; i < n; ++i)
+  {
+    auto fv = M.faceVertices(p.OldFaces[i]);
+    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
+    for (int j = i + 1; j < n; ++j)
+    {
+      auto gv = M.faceVertices(p.OldFaces[j]);
+      int shared = 0;
+      for (int a : fv)
+        for (int b : gv)
+          shared += a == b ? 1 : 0;
+      if (shared >= 2)
+        continue;
+      const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+      if (trianglesCross(tp, up, eps))
+        return true;
     }
   }
   return false;
