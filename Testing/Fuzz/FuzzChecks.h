@@ -171,13 +171,17 @@ inline Topology analyze(const Tris& T)
 }
 
 // ---- geometry on power-of-two scaled copies ----------------------------------------------------------
-/// Exponent e such that 2^-e * max |coordinate| lies in [0.5, 1) (0 if all are zero).
+/// Exponent e such that 2^-e * max |finite coordinate| lies in [0.5, 1) (0 if all are zero).
 inline int scaleExponent(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
 {
+  // (finite coordinates only: an unreferenced input point may be infinite, and frexp of infinity
+  // would leave the exponent at 0, the coordinates unscaled and the rounding slack absolute)
   double m = 0;
   for (const auto* s : { &a, &b })
     for (const auto& p : *s)
-      m = std::max(m, p.cwiseAbs().maxCoeff());
+      for (int k = 0; k < 3; ++k)
+        if (std::isfinite(p[k]))
+          m = std::max(m, std::abs(p[k]));
   if (!(m > 0))
     return 0;
   int e;

@@ -379,6 +379,8 @@ void runCase(const Case& c)
       for (int v : t)
         maxAbs = std::max(maxAbs, P2[v].cwiseAbs().maxCoeff());
     inRange = inRange && maxAbs <= ebr::MaxCoordinate && std::ldexp(diagonal(c), c.TwiceShift) >= ebr::MinDiagonal;
+    // the bound scales exactly too (a subnormal bound scaled down rounds, or becomes 0 and is refused)
+    inRange = inRange && std::ldexp(std::ldexp(opt.maxError, c.TwiceShift), -c.TwiceShift) == opt.maxError;
     if (inRange)
     {
       calls = 0;
