@@ -204,11 +204,13 @@ struct Certificate
   VInfo MovedInfo;
 };
 
-// A pause in a spin loop; after `spins` of them, a yield (a waited-for thread may be descheduled:
-// more threads than cores, or another process).
+// A pause in a spin loop; after SpinsBeforeYield of them, a yield (a waited-for thread may be
+// descheduled: more threads than cores, or another process). 20,000 pauses are about 0.4 ms on
+// the project's machine (x86).
+constexpr int SpinsBeforeYield = 20000;
 inline void cpuRelax(int spins = 0)
 {
-  if (spins > 20000)
+  if (spins > SpinsBeforeYield)
   {
     std::this_thread::yield();
     return;
@@ -351,7 +353,7 @@ private:
       int spins = 0;
       while ((Word.load() >> 40) == seen && !Stop.load())
       {
-        if (++spins < SpinsBeforeSleep)
+        if (++spins < SpinsBeforeYield) // (then asleep)
         {
           cpuRelax();
           continue;
@@ -368,7 +370,6 @@ private:
       drain(seen, lane);
     }
   }
-  static constexpr int SpinsBeforeSleep = 20000; // (about 0.4 ms of pauses on the project's machine, x86)
   std::vector<std::thread> Helpers;
   // (the claimed word and the done count on their own cache lines: both threads write them)
   alignas(64) std::atomic<uint64_t> Word{ 0 };
@@ -533,7 +534,7 @@ private:
     std::vector<int> VRowStamp, VRowOffset;
     std::vector<double> VRowData;
     int VRowBase = -1;
-    long long Calls = 0, Splits = 0, Entries = 0, Exact = 0, Fans = 0, FanWins = 0;
+    long long ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0;
   };
   mutable std::vector<Scratch> Sc = std::vector<Scratch>(1);
   long long isum(long long Scratch::*m) const
@@ -607,7 +608,7 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  double PhaseSec[4] = { 0, 0, 0, 0 }; // trace: vertex, -, screening, tasks seconds
+  double PhaseSec[3] = { 0, 0, 0 }; // trace: vertex, screening, tasks seconds
   long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
@@ -642,7 +643,10 @@ private:
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut, ScreenStamp;
   int ScreenStampNow = 0;
-  std::vector<Cand> CertBase, CertAll; // prepareInputFaces()' candidate lists, kept between calls
+  // prepareInputFaces()' candidate list, kept between calls: the new triangles and the faces around
+  // the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
+  std::vector<Cand> CertAll;
+  size_t CertBaseSize = 0;
 };
 
 // ================================================================================================
@@ -1241,10 +1245,10 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
   // bounding sphere at the root, and at a midpoint the parent corners' entries minus the distance to
   // them.
   auto entry = [&](const Cand& c, const Vec3& x, double lb) {
-    ++s.Entries;
+    ++s.IEntries;
     if (lb > limit)
       return lb;
-    ++s.Exact;
+    ++s.IExact;
     return c.distance(x);
   };
   // root corners: full rows, shared between the input faces of one certify() call (sharedRows)
@@ -1448,12 +1452,12 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         }
         if (!ok)
           continue;
-        ++s.Fans;
+        ++s.IFans;
         int used[4 * MaxFan], nused = 0;
         const double bnd = fanBound(
           q, v, faceNormal3, fan, nt, [&](int id, const Vec3& x) { return cands[id].distance(x); },
           limit, used, nused);
-        s.FanWins += nused > 0 && bnd <= limit;
+        s.IFanWins += nused > 0 && bnd <= limit;
         if (nused > 0 && bnd < pc.Upper)
         {
           pc.Upper = bnd;
@@ -1475,7 +1479,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     root.Depth = 0;
     makePiece(root, q, src, s.RootIdx.data(), nc, 1);
   }
-  ++s.Calls;
+  ++s.ICalls;
   double lower = root.Lower;
   heap.push_back(root);
   int budget = PieceBudget;
@@ -1495,7 +1499,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     const IPiece pc = heap.back();
     heap.pop_back();
     budget -= 1;
-    ++s.Splits;
+    ++s.ISplits;
     int e = 0;
     double best = -1;
     for (int k = 0; k < 3; ++k)
@@ -1792,7 +1796,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       t0 = t1;
     }
   };
-  c.TriBound.assign(p.Tris.size(), 0.0);
+  c.TriBound.assign(p.Tris.size(), std::numeric_limits<double>::quiet_NaN()); // (NaN: not run)
   c.Affected.clear();
   c.AffectedBound.clear();
   // (c.Witnesses keeps its vectors for their storage: prepareInputFaces() sizes it, and every entry
@@ -1846,11 +1850,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     if (far)
     {
       ++FailScreen;
-      lap(2);
+      lap(1);
       return false;
     }
   }
-  lap(2);
+  lap(1);
   // input -> remesh: the input faces whose witnesses are removed or changed
   ++InStampNow;
   for (int f : p.OldFaces)
@@ -1879,7 +1883,6 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   const int nr = static_cast<int>(p.Tris.size()), na = static_cast<int>(c.Affected.size());
   const int nc = (na + InputFacesPerTask - 1) / InputFacesPerTask, nt = nr + nc + 1;
   const bool oneLane = Lanes->lanes() == 1;
-  std::fill(c.TriBound.begin(), c.TriBound.end(), std::numeric_limits<double>::quiet_NaN()); // (not run)
   bool crossHit = false;
   std::atomic<int> prepared{ 0 }; // 0 not yet, 1 being made, 2 made, 3 failed (threw)
   auto prepare = [&]() {
@@ -1924,7 +1927,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     crossHit = crossesOtherFaces(p);
     return !crossHit;
   });
-  lap(3);
+  lap(2);
   if (!ok)
   {
     // (for the trace: the first kind, in the one-lane order, of the tests that ran and failed; on
@@ -1945,23 +1948,23 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
 }
 
 // Input-to-remesh part of certify(), in its first input-face task: the candidates of the affected
-// input faces' certificates, the new triangles and the unchanged faces around the patch
-// (CertBase), and with every outside witness too (CertAll). It runs beside the triangle and
+// input faces' certificates (CertAll), the new triangles and the unchanged faces around the patch
+// first (CertBaseSize of them), then every outside witness. It runs beside the triangle and
 // crossing tasks of the same batch: it writes FaceStamp, FaceStampNow, RingStamp, TmpFaces,
-// CertBase, CertAll, VRowNow, and in c sorts Affected and sizes AffectedBound and Witnesses, none of
-// which those tasks read (the other input-face tasks wait for it).
+// CertAll, CertBaseSize, VRowNow, and in c sorts Affected and sizes AffectedBound and Witnesses,
+// none of which those tasks read (the other input-face tasks wait for it).
 void Remesher::prepareInputFaces(const Proposal& p, Certificate& c)
 {
   std::sort(c.Affected.begin(), c.Affected.end());
   // (NaN until a task writes it: the trace's failure count reads it)
   c.AffectedBound.assign(c.Affected.size(), std::numeric_limits<double>::quiet_NaN());
   c.Witnesses.resize(c.Affected.size());
-  std::vector<Cand>& base = CertBase;
-  base.clear();
+  std::vector<Cand>& all = CertAll;
+  all.clear();
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
     const auto& t = p.Tris[k];
-    base.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
+    all.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
   }
   ++FaceStampNow;
   RingStamp = FaceStampNow;
@@ -1969,11 +1972,10 @@ void Remesher::prepareInputFaces(const Proposal& p, Certificate& c)
     FaceStamp[f] = RingStamp;
   for (const auto& t : p.Tris)
     for (int v : t.V)
-      addFacesAround(v, RingStamp, base);
+      addFacesAround(v, RingStamp, all);
+  CertBaseSize = all.size();
   // one candidate list for all affected faces (the patch and every outside witness), so that the
   // distance rows of their shared corners are computed once (per thread)
-  std::vector<Cand>& all = CertAll;
-  all = base;
   ++FaceStampNow;
   for (int u : c.Affected)
     for (int w : InWit[u])
@@ -2006,7 +2008,6 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
     c.Witnesses[i].assign(1, ref);
     return true;
   };
-  const std::vector<Cand>& base = CertBase;
   for (int w : InWit[t])
   {
     if (FaceStamp[w] != RingStamp)
@@ -2019,7 +2020,9 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
       }
       continue;
     }
-    for (const auto& b : base) // the face itself, or the new triangle that keeps its id
+    for (size_t k = 0; k < CertBaseSize; ++k) // the face itself, or the new triangle that keeps its id
+    {
+      const Cand& b = CertAll[k];
       if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
       {
         if (covers(b.A, b.B, b.C, b.Ref)) // (once per face: unprepared)
@@ -2029,6 +2032,7 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
         }
         break;
       }
+    }
   }
   const double b = boundInputTriangle(t, CertAll, Delta, Inf, c.Witnesses[i], lane, true);
   c.AffectedBound[i] = b;
@@ -3028,8 +3032,8 @@ bool Remesher::run()
       std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
-    std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", PhaseSec[0], PhaseSec[2], PhaseSec[3]);
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::Calls), isum(&Scratch::Splits), isum(&Scratch::Entries), isum(&Scratch::Exact), isum(&Scratch::Fans), isum(&Scratch::FanWins));
+    std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2]);
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));
     last = now;
   };
   lap("setup");
