@@ -164,9 +164,10 @@ public:
   /**
    * Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while the
    * bound holds, which removes vertices the bound does not need (fewer output vertices, and the whole
-   * surface changes). Off: no coarsening either (see Coarsening), so only the final relocation
-   * (FinalRelocation) moves vertices away from bad triangles; turn both off to change the surface
-   * only around bad triangles. Default on.
+   * surface changes). Off: no coarsening either (see Coarsening), and the final relocation
+   * (FinalRelocation) keeps to the faces the angle pass changed, so the surface changes only around
+   * bad triangles (on the benchmark's fandisk, every moved vertex is within two rings of a face
+   * below the angle). Default on.
    */
   vtkSetMacro(InitialSimplification, bool);
   vtkGetMacro(InitialSimplification, bool);
@@ -232,7 +233,8 @@ public:
   ///@{
   /**
    * Relocate every vertex once more at the end when that raises its angles; with Coarsening, between
-   * the two coarsenings, and after the second one where it changed the mesh. Default on.
+   * the two coarsenings, and after the second one where it changed the mesh. Without
+   * InitialSimplification, only the vertices of the faces the angle pass changed. Default on.
    */
   vtkSetMacro(FinalRelocation, bool);
   vtkGetMacro(FinalRelocation, bool);

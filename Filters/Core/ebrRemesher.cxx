@@ -426,9 +426,25 @@ private:
   void simplify();
   void collapsePass(bool simplifying);
   std::vector<int> Survivors; // the coarsening's surviving vertices, for a local relocation after it
+  // Vertices of the faces an operator created or changed (commit(), splits): without the
+  // simplification, the final relocation keeps to them, so that the surface changes only around
+  // the faces the angle pass treated.
+  std::vector<char> Changed;
+  void markChanged(int v)
+  {
+    if (static_cast<int>(Changed.size()) <= v)
+      Changed.resize(M.vertexCapacity(), 0);
+    Changed[v] = 1;
+  }
+  enum class Scope
+  {
+    Everywhere,      // every vertex
+    AroundSurvivors, // the coarsening's survivors and their neighbours
+    WhereChanged     // the vertices markChanged() marked
+  };
   void anglePass();
   void finishingPasses(double lo, double hi);
-  void finalRelocation(bool local = false);
+  void finalRelocation(Scope scope);
   void extract();
 
   // ---- operators (query + act)
@@ -2077,6 +2093,9 @@ void Remesher::commit(const Proposal& p, Certificate& c)
       if (Refs[f].empty() || Refs[f].back() != t)
         Refs[f].push_back(t);
   }
+  for (const auto& t : p.Tris)
+    for (int v : t.V)
+      markChanged(v);
   ++Ops;
 }
 
@@ -2518,6 +2537,10 @@ bool Remesher::splitLongestSide(int f, double alpha)
     ++Ops;
   }
   ++S.splits;
+  M.vertexFaces(v, TmpFaces);
+  for (int g : TmpFaces)
+    for (int u : M.faceVertices(g))
+      markChanged(u);
   optimizeVertex(v, Theta);
   flipAround(v);
   if (!M.isDeletedFace(f))
@@ -2842,7 +2865,7 @@ void Remesher::finishingPasses(double lo, double hi)
   {
     ProgressLo = lo + 0.3 * w;
     ProgressHi = lo + 0.55 * w;
-    finalRelocation();
+    finalRelocation(Scope::Everywhere);
     if (!Aborted)
     {
       ProgressLo = lo + 0.55 * w;
@@ -2856,24 +2879,32 @@ void Remesher::finishingPasses(double lo, double hi)
     {
       ProgressLo = lo + 0.7 * w;
       ProgressHi = hi;
-      finalRelocation(true);
+      finalRelocation(Scope::AroundSurvivors);
     }
   }
   else if (Opt.finalRelocation && !Aborted)
   {
+    // (after the simplification the whole surface has changed anyway; without it, only where the
+    // angle pass changed faces)
     ProgressLo = lo;
     ProgressHi = hi;
-    finalRelocation();
+    finalRelocation(Opt.initialSimplification ? Scope::Everywhere : Scope::WhereChanged);
   }
 }
 
 // Final relocation, smallest incident angle first, when it raises the ring's min angle by at least
-// 0.1 degree within the bound. `local`: only the coarsening's survivors and their neighbours.
-void Remesher::finalRelocation(bool local)
+// 0.1 degree within the bound, over the vertices of `scope`.
+void Remesher::finalRelocation(Scope scope)
 {
   std::vector<std::pair<double, int>> order;
   std::vector<char> take;
-  if (local)
+  const bool local = scope != Scope::Everywhere;
+  if (scope == Scope::WhereChanged)
+  {
+    take = Changed;
+    take.resize(M.vertexCapacity(), 0);
+  }
+  else if (local)
   {
     take.assign(M.vertexCapacity(), 0);
     for (int k : Survivors)

@@ -25,7 +25,9 @@
  *  4. Optional coarsening (with the simplification): shortest edges first, collapse where every angle
  *     of the new patch stays above theta within the bound; then the optional final relocation of
  *     every vertex, smallest incident angle first; with both, the coarsening once more and a
- *     relocation of the vertices it changed.
+ *     relocation of the vertices it changed. Without the simplification, the final relocation
+ *     moves only the vertices of faces the angle pass changed: the surface changes only around
+ *     the faces below theta.
  *
  * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
@@ -114,7 +116,8 @@ struct Options
   /// Error bound delta, absolute distance (> 0). No default: the caller computes it. Certificates are
   /// made for 0.999 * maxError, a margin for rounding and for independent checkers.
   double maxError = 0.0;
-  /// Run the fidelity-only simplification (phase 2). Default true.
+  /// Run the fidelity-only simplification (phase 2); it changes the whole surface. Off: no
+  /// coarsening either, and a local final relocation (see finalRelocation). Default true.
   bool initialSimplification = true;
   /// Smallest angle a simplification collapse may create, degrees, unless the patch already had a
   /// smaller one; also the coarsening's floor where minAngle is smaller. Default 10 (keeps phase 3
@@ -128,7 +131,9 @@ struct Options
   /// (then the last relocation pass is local to what it changed). It changes the whole surface, like
   /// the simplification, and runs only with initialSimplification. Default true.
   bool coarsening = true;
-  /// Run the final relocation pass (phase 4). Default true.
+  /// Run the final relocation pass (phase 4). Without initialSimplification it relocates only the
+  /// vertices of faces the angle pass created or changed, so that the surface changes only around
+  /// the faces below minAngle. Default true.
   bool finalRelocation = true;
   /// Vertex cap for splits; 0 means 4 * (input vertices) + 1000.
   int maxVertices = 0;

@@ -98,8 +98,8 @@
         <Documentation>
           Run a fidelity-only simplification before the angle pass: shortest edges are collapsed while
           the bound holds, which removes vertices the bound does not need (fewer output vertices, and
-          the whole surface changes). Off: no coarsening either; turn Final Relocation off too to
-          change the surface only around bad triangles. Default on.
+          the whole surface changes). Off: no coarsening either, and the final relocation keeps to the
+          faces the angle pass changed, so the surface changes only around bad triangles. Default on.
         </Documentation>
       </IntVectorProperty>
 
@@ -182,7 +182,8 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Relocate every vertex once more at the end when that raises its angles; with Coarsening,
-          between the two coarsenings, and after the second one where it changed the mesh. Default on.
+          between the two coarsenings, and after the second one where it changed the mesh. Without
+          Initial Simplification, only the vertices of faces the angle pass changed. Default on.
         </Documentation>
       </IntVectorProperty>
 

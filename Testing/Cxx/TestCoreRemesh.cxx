@@ -179,6 +179,63 @@ TEST_CASE(CoarseningRemovesVerticesAndKeepsTheGuarantees)
     std::to_string(zero.R.stats.outputMinAngle));
 }
 
+TEST_CASE(WithoutSimplificationOnlyBadRegionsChange)
+{
+  // A sphere with slivers around its poles and good, slightly jittered, triangles around its equator.
+  // Without the simplification the surface may change only around the bad faces: every input vertex
+  // more than three rings from a vertex of a face below theta comes back bit for bit, though the
+  // final relocation is on (it could raise the jittered angles there too, and did before it kept to
+  // the faces the angle pass changed: 84 of the 120 such vertices moved).
+  Soup s = uvSphere(40, 20);
+  for (size_t i = 1; i + 1 < s.P.size(); ++i)
+    s.P[i] += 0.005 * Vec3(std::cos(3.0 * i), std::sin(5.0 * i), std::cos(7.0 * i));
+  const double theta = 30;
+  // rings around the bad faces, from the input's own connectivity
+  std::vector<int> dist(s.P.size(), -1);
+  std::vector<int> front;
+  for (const auto& t : s.T)
+  {
+    const double a = std::min({ angleDeg(s.P[t[0]], s.P[t[1]], s.P[t[2]]),
+      angleDeg(s.P[t[1]], s.P[t[2]], s.P[t[0]]), angleDeg(s.P[t[2]], s.P[t[0]], s.P[t[1]]) });
+    if (a < theta)
+      for (int v : t)
+        if (dist[v] < 0)
+        {
+          dist[v] = 0;
+          front.push_back(v);
+        }
+  }
+  for (int k = 1; k <= 3; ++k)
+  {
+    std::vector<int> next;
+    for (const auto& t : s.T)
+      for (int i = 0; i < 3; ++i)
+        if (dist[t[i]] == k - 1)
+          for (int j = 1; j < 3; ++j)
+          {
+            const int u = t[(i + j) % 3];
+            if (dist[u] < 0)
+            {
+              dist[u] = k;
+              next.push_back(u);
+            }
+          }
+    front = next;
+  }
+  std::vector<Vec3> far;
+  for (size_t v = 0; v < s.P.size(); ++v)
+    if (dist[v] < 0)
+      far.push_back(s.P[v]);
+  CHECK_MSG(far.size() >= 64, std::to_string(far.size())); // (a test with something to keep)
+  auto c = runAndCheck(s, theta, 0.01, true, 4, false, true);
+  CHECK(c.R.stats.simplifyCollapses == 0 && c.R.stats.coarseningCollapses == 0);
+  CHECK(c.R.stats.finalRelocations > 0); // (the final relocation ran, near the poles)
+  int kept = 0;
+  for (const Vec3& x : far)
+    kept += std::find(c.R.points.begin(), c.R.points.end(), x) != c.R.points.end() ? 1 : 0;
+  CHECK_MSG(kept == static_cast<int>(far.size()), std::to_string(kept) + " of " + std::to_string(far.size()));
+}
+
 TEST_CASE(OpenHemisphereKeepsItsBoundary)
 {
   Soup s = uvSphere(16, 10, false);
@@ -358,6 +415,12 @@ TEST_CASE(PerfectMeshIsLeftAloneWhateverThePhases)
   ebr::Options off = opt;
   off.initialSimplification = false;
   off.finalRelocation = false;
+  r = ebr::remesh(u.P, u.T, qu, off);
+  CHECK(r.ok);
+  CHECK(r.points == u.P);
+  CHECK(r.triangles == u.T);
+  // the simplification alone off: the final relocation keeps to what the angle pass changed, nothing
+  off.finalRelocation = true;
   r = ebr::remesh(u.P, u.T, qu, off);
   CHECK(r.ok);
   CHECK(r.points == u.P);
