@@ -653,6 +653,8 @@ private:
     std::vector<uint64_t> Keys;
     std::vector<int> TestStamp, Stamp;
     int TestStampNow = 0, StampNow = 0;
+    // per new triangle: the boxes of the triangle and of its edge opposite the moved vertex
+    std::vector<Vec3> TriLo, TriHi, RimLo, RimHi;
   };
   CrossScratch Cross;
 
@@ -1715,20 +1717,49 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
     }
   }
   // The new triangles among themselves: the faces of one vertex's star that share no edge can
-  // cross when the star is folded (a relocation in a valence-4 star of a curved surface did it,
-  // found by the fuzzer: each new normal stayed within checkGeometry()'s limit of its own old one).
-  // The grid loop above skips them, as they replace faces of the patch.
+  // cross when the star is folded (a relocation in a valence-4 star of a curved patch did it, found
+  // by the fuzzer: each new normal stayed within checkGeometry()'s limit of its own old one). The
+  // grid loop above skips them, as they replace faces of the patch. Two faces of a star share its
+  // centre, the moved vertex: an edge from there starts on the other face's plane and cannot cross
+  // it properly, so only the edge opposite the centre (its "rim" edge) is tested against the other
+  // face, and only where their boxes meet (around a vertex of valence 2048 nearly all pairs are
+  // pruned by that; the triangles' own boxes all hold the centre).
   const int nt = static_cast<int>(p.Tris.size());
+  x.TriLo.resize(nt);
+  x.TriHi.resize(nt);
+  x.RimLo.resize(nt);
+  x.RimHi.resize(nt);
   for (int i = 0; i < nt; ++i)
   {
     const auto& t = p.Tris[i];
-    const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
-    const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
-      (tp[0] - tp[2]).squaredNorm() });
-    const double eps = 1e-12 * scale * std::sqrt(scale);
-    const Vec3 lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]), hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c = pos(p, t.V[2]);
+    x.TriLo[i] = a.cwiseMin(b).cwiseMin(c);
+    x.TriHi[i] = a.cwiseMax(b).cwiseMax(c);
+    const int k = t.V[0] == p.Moved ? 0 : t.V[1] == p.Moved ? 1 : t.V[2] == p.Moved ? 2 : -1;
+    if (k < 0)
+    {
+      x.RimLo[i] = x.TriLo[i]; // (no centre: the whole triangle)
+      x.RimHi[i] = x.TriHi[i];
+      continue;
+    }
+    const Vec3 u = pos(p, t.V[(k + 1) % 3]), w = pos(p, t.V[(k + 2) % 3]);
+    x.RimLo[i] = u.cwiseMin(w);
+    x.RimHi[i] = u.cwiseMax(w);
+  }
+  auto meet = [](const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2) {
+    return !((lo1.array() > hi2.array()).any() || (hi1.array() < lo2.array()).any());
+  };
+  for (int i = 0; i < nt; ++i)
+  {
+    const auto& t = p.Tris[i];
+    Vec3 tp[3];
+    double eps = -1; // (computed when first needed)
     for (int j = i + 1; j < nt; ++j)
     {
+      const bool ij = meet(x.RimLo[i], x.RimHi[i], x.TriLo[j], x.TriHi[j]);
+      const bool ji = meet(x.RimLo[j], x.RimHi[j], x.TriLo[i], x.TriHi[i]);
+      if (!ij && !ji)
+        continue;
       const auto& u = p.Tris[j];
       int shared = 0, st = -1, su = -1; // (st, su: the corners of a shared vertex)
       for (int a = 0; a < 3; ++a)
@@ -1741,16 +1772,21 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
           }
       if (shared >= 2)
         continue; // neighbours across an edge: the fold-over test's
+      if (eps < 0)
+      {
+        for (int k = 0; k < 3; ++k)
+          tp[k] = pos(p, t.V[k]);
+        const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
+          (tp[0] - tp[2]).squaredNorm() });
+        eps = 1e-12 * scale * std::sqrt(scale);
+      }
       const Vec3 up[3] = { pos(p, u.V[0]), pos(p, u.V[1]), pos(p, u.V[2]) };
-      const Vec3 ulo = up[0].cwiseMin(up[1]).cwiseMin(up[2]), uhi = up[0].cwiseMax(up[1]).cwiseMax(up[2]);
-      if ((ulo.array() > hi.array()).any() || (uhi.array() < lo.array()).any())
-        continue;
-      // Faces of one star share its centre: an edge from there starts on the other face's plane and
-      // cannot cross it properly, so only the edges opposite the centre are tested.
-      const bool cross = shared == 0
-        ? trianglesCross(tp, up, eps)
-        : segmentCrossesTriangle(tp[(st + 1) % 3], tp[(st + 2) % 3], up[0], up[1], up[2], eps) ||
-          segmentCrossesTriangle(up[(su + 1) % 3], up[(su + 2) % 3], tp[0], tp[1], tp[2], eps);
+      bool cross;
+      if (shared == 1 && t.V[st] == p.Moved)
+        cross = (ij && segmentCrossesTriangle(tp[(st + 1) % 3], tp[(st + 2) % 3], up[0], up[1], up[2], eps)) ||
+          (ji && segmentCrossesTriangle(up[(su + 1) % 3], up[(su + 2) % 3], tp[0], tp[1], tp[2], eps));
+      else
+        cross = meet(x.TriLo[i], x.TriHi[i], x.TriLo[j], x.TriHi[j]) && trianglesCross(tp, up, eps);
       if (cross && !oldFacesCross(p, eps))
         return true;
     }
