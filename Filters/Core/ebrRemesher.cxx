@@ -426,12 +426,16 @@ private:
   void simplify();
   void collapsePass(bool simplifying);
   std::vector<int> Survivors; // the coarsening's surviving vertices, for a local relocation after it
-  // Vertices of the faces an operator created or changed (commit(), splits): without the
-  // simplification, the final relocation keeps to them, so that the surface changes only around
-  // the faces the angle pass treated.
+  // Vertices of the faces an operator of the angle pass created or changed (commit(), splits):
+  // without the simplification, the final relocation keeps to them, so that the surface changes
+  // only around the faces the angle pass treated. (Not what the final relocation changes: after an
+  // escalation round it runs again, and would otherwise reach one ring further each time.)
   std::vector<char> Changed;
+  bool MarkChanges = false; // (set while the angle pass runs: only its changes are marked)
   void markChanged(int v)
   {
+    if (!MarkChanges)
+      return;
     if (static_cast<int>(Changed.size()) <= v)
       Changed.resize(M.vertexCapacity(), 0);
     Changed[v] = 1;
@@ -645,7 +649,7 @@ private:
   void gridRemove(int f);
   bool crossesOtherFaces(const Proposal& p);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
-  bool oldFacesCross(const Proposal& p, double eps) const;
+  bool oldPairCrossed(const Proposal& p, int i, int j, double eps) const;
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
   // line of its own, as the other tasks' scratch)
   struct alignas(64) CrossScratch
@@ -1787,37 +1791,29 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
           (ji && segmentCrossesTriangle(up[(su + 1) % 3], up[(su + 2) % 3], tp[0], tp[1], tp[2], eps));
       else
         cross = meet(x.TriLo[i], x.TriHi[i], x.TriLo[j], x.TriHi[j]) && trianglesCross(tp, up, eps);
-      if (cross && !oldFacesCross(p, eps))
+      if (cross && !oldPairCrossed(p, i, j, eps))
         return true;
     }
   }
   return false;
 }
 
-// True if two of the faces a proposal replaces, sharing no edge, cross each other: a crossing among
-// its new triangles is then the input's own (an input that intersects itself within one star).
-bool Remesher::oldFacesCross(const Proposal& p, double eps) const
+// True if the faces that new triangles i and j replace (the same ids: a collapse or a relocation
+// keeps each surviving face's id) crossed each other already: the crossing is then the input's own
+// (an input that intersects itself within one star), as crossedBefore() allows for other faces.
+bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps) const
 {
-  const int n = static_cast<int>(p.OldFaces.size());
-  for (int i = 0; i < n; ++i)
-  {
-    auto fv = M.faceVertices(p.OldFaces[i]);
-    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-    for (int j = i + 1; j < n; ++j)
-    {
-      auto gv = M.faceVertices(p.OldFaces[j]);
-      int shared = 0;
-      for (int a : fv)
-        for (int b : gv)
-          shared += a == b ? 1 : 0;
-      if (shared >= 2)
-        continue;
-      const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-      if (trianglesCross(tp, up, eps))
-        return true;
-    }
-  }
-  return false;
+  const int fi = p.Tris[i].Id, fj = p.Tris[j].Id;
+  auto replaced = [&](int f) {
+    return f >= 0 && f < M.faceCapacity() && !M.isDeletedFace(f) &&
+      std::find(p.OldFaces.begin(), p.OldFaces.end(), f) != p.OldFaces.end();
+  };
+  if (!replaced(fi) || !replaced(fj))
+    return false;
+  auto fv = M.faceVertices(fi), gv = M.faceVertices(fj);
+  const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
+  const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+  return trianglesCross(tp, up, eps);
 }
 
 // Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.
@@ -2708,6 +2704,16 @@ void Remesher::collapsePass(bool simplifying)
 // iterations are capped by MaxOps anyway.
 void Remesher::anglePass()
 {
+  struct Marking
+  {
+    bool& Flag;
+    explicit Marking(bool& f)
+      : Flag(f)
+    {
+      Flag = true;
+    }
+    ~Marking() { Flag = false; }
+  } marking(MarkChanges);
   gridRebuild();
   for (int f = 0; f < M.faceCapacity(); ++f)
     pushFace(f);
