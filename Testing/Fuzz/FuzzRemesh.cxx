@@ -65,11 +65,13 @@ void dump(const Case& c, const char* path)
   std::fclose(f);
 }
 
-// The bounding-box diagonal of the points the triangles use, computed as the filter does.
-double diagonal(const Case& c)
+// The bounding-box diagonal of the points the triangles use, computed as the filter does: of the
+// case's triangles, or of those handed to the core (after dropRepeatedVertexFaces, whose dropped
+// faces may be all that spans the box: the core then rightly finds a diagonal of 0).
+double diagonal(const Case& c, const Tris& tris)
 {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-  for (const auto& t : c.T)
+  for (const auto& t : tris)
     for (int v : t)
     {
       lo = lo.cwiseMin(c.P[v]);
@@ -290,13 +292,13 @@ void runCase(const Case& c)
     for (const auto& t : tris)
       for (int v : t)
         maxAbs = std::max(maxAbs, c.P[v].cwiseAbs().maxCoeff());
-    sizeOutOfRange = maxAbs > ebr::MaxCoordinate || diagonal(c) < ebr::MinDiagonal;
+    sizeOutOfRange = maxAbs > ebr::MaxCoordinate || diagonal(c, tris) < ebr::MinDiagonal;
   }
 
   ebr::Options opt = c.Opt;
   double delta = c.DeltaValue;
   if (!c.Absolute && !outOfRange && !tris.empty())
-    delta *= diagonal(c);
+    delta *= diagonal(c, c.T);
   opt.maxError = delta;
   Topology topo;
   if (!outOfRange && !repeated)
@@ -378,7 +380,7 @@ void runCase(const Case& c)
     for (const auto& t : tris)
       for (int v : t)
         maxAbs = std::max(maxAbs, P2[v].cwiseAbs().maxCoeff());
-    inRange = inRange && maxAbs <= ebr::MaxCoordinate && std::ldexp(diagonal(c), c.TwiceShift) >= ebr::MinDiagonal;
+    inRange = inRange && maxAbs <= ebr::MaxCoordinate && std::ldexp(diagonal(c, tris), c.TwiceShift) >= ebr::MinDiagonal;
     // the bound scales exactly too (a subnormal bound scaled down rounds, or becomes 0 and is refused)
     inRange = inRange && std::ldexp(std::ldexp(opt.maxError, c.TwiceShift), -c.TwiceShift) == opt.maxError;
     if (inRange)
