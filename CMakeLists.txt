@@ -35,6 +35,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# The geometric predicates (orientations, side tests of the certificates) are written for plain
+# IEEE arithmetic: a fused multiply-add contracted into them would make orient3d of a corner of its
+# own triangle nonzero and, for triangles of very different sizes, report crossings that are not
+# there (a second reader measured it with -march=haswell -ffp-contract=fast). Off for every target,
+# so that builds for FMA machines (-march=native, aarch64) decide as this one does.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+endif()
+
 if(EBR_SANITIZE)
   # No recovery from undefined behaviour: a report fails the test instead of scrolling by.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
