@@ -252,8 +252,13 @@ inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
   return (b - a).cross(c - a).dot(d - a);
 }
 
-/// True if segment [p, q] crosses the interior of triangle (a, b, c) properly: strictly on both
-/// sides of its plane and strictly inside its three edges (touching and coplanar cases are false).
+/// True if segment [p, q] crosses triangle (a, b, c): its ends strictly on both sides of the plane
+/// (by more than eps: a segment that only touches the plane, or lies in it, is not a crossing), and
+/// the point where it crosses the plane inside the triangle or within eps of one of its edges.
+/// That margin is on the safe side on purpose: a segment that passes through a surface next to an
+/// edge of it, within eps, crosses one of the edge's two faces, and a test strict at the edges
+/// would report neither (the fuzzer found a relocation that pushed a face through a nearly coplanar
+/// sheet that way, 1e-12 of the faces' size from an edge of the sheet).
 inline bool segmentCrossesTriangle(
   const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double eps)
 {
@@ -261,11 +266,12 @@ inline bool segmentCrossesTriangle(
   if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps)))
     return false;
   const double s0 = orient3d(p, q, a, b), s1 = orient3d(p, q, b, c), s2 = orient3d(p, q, c, a);
-  return (s0 > eps && s1 > eps && s2 > eps) || (s0 < -eps && s1 < -eps && s2 < -eps);
+  return (s0 >= -eps && s1 >= -eps && s2 >= -eps) || (s0 <= eps && s1 <= eps && s2 <= eps);
 }
 
-/// True if two triangles cross: an edge of one passes properly through the other. Pairs that only
-/// touch, or lie in one plane, are not reported.
+/// True if two triangles cross: an edge of one passes through the other (segmentCrossesTriangle(),
+/// next to its edges included). Pairs that lie in one plane, or touch it only at an end of an edge,
+/// are not reported.
 inline bool trianglesCross(const Vec3 t[3], const Vec3 u[3], double eps)
 {
   for (int k = 0; k < 3; ++k)

@@ -1033,6 +1033,30 @@ int crossingPairs(const std::vector<Vec3>& P, const Tris& T)
 }
 } // namespace
 
+TEST_CASE(CrossingTestCoversTheEdgesOfTheOtherSurface)
+{
+  // A flat sheet of two faces with a common edge along the x axis. A segment through the sheet at a
+  // point of that edge (or 1e-14 beside it) crosses the surface: at least one of the two faces must
+  // report it. A test strict at the edges reported neither, and let a relocation push a face through
+  // a nearly coplanar sheet (fuzz regression crossing_theta50_scale2e17).
+  const Vec3 a(0, 0, 0), b(1, 0, 0), up(0.5, 1, 0), down(0.5, -1, 0);
+  const double eps = 1e-12;
+  for (double y : { 0.0, 1e-14, -1e-14 })
+  {
+    const Vec3 p(0.5, y, 1), q(0.3, y, -1);
+    CHECK(ebr::segmentCrossesTriangle(p, q, a, b, up, eps) || ebr::segmentCrossesTriangle(p, q, b, a, down, eps));
+  }
+  // through a corner shared by both faces
+  CHECK(ebr::segmentCrossesTriangle(Vec3(1, 0, 1), Vec3(1, 0, -1), a, b, up, eps));
+  // what is still no crossing: beside the face, ending on its plane, lying in its plane
+  CHECK(!ebr::segmentCrossesTriangle(Vec3(0.5, 1.001, 1), Vec3(0.5, 1.001, -1), a, b, up, eps));
+  CHECK(!ebr::segmentCrossesTriangle(Vec3(0.5, 0.5, 1), Vec3(0.5, 0.5, 0), a, b, up, eps));
+  CHECK(!ebr::segmentCrossesTriangle(Vec3(0.2, 0.2, 0), Vec3(0.6, 0.3, 0), a, b, up, eps));
+  // two faces of a flat fan that share only its centre do not cross (their rims lie in one plane)
+  const Vec3 t[3] = { a, b, up }, u[3] = { a, Vec3(-0.5, 1, 0), Vec3(-1, 0, 0) };
+  CHECK(!ebr::trianglesCross(t, u, eps));
+}
+
 TEST_CASE(ThinShellDoesNotCrossItself)
 {
   // a flattened ellipsoid: two sheets closer than twice the bound almost everywhere, so collapses and
