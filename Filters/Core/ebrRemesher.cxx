@@ -657,8 +657,14 @@ private:
     std::vector<uint64_t> Keys;
     std::vector<int> TestStamp, Stamp;
     int TestStampNow = 0, StampNow = 0;
-    // per new triangle: the boxes of the triangle and of its edge opposite the moved vertex
-    std::vector<Vec3> TriLo, TriHi, RimLo, RimHi;
+    // per new triangle: its corners, its box and the box of its edge opposite the moved vertex (the
+    // whole box where it has no such vertex), and the tolerance of its crossing tests
+    struct Geometry
+    {
+      Vec3 P[3], Lo, Hi, RimLo, RimHi;
+      double Eps;
+    };
+    std::vector<Geometry> Tri;
   };
   CrossScratch Cross;
 
@@ -1680,14 +1686,32 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
   const int own = ++x.StampNow;
   for (int f : p.OldFaces)
     x.Stamp[f] = own;
-  for (const auto& t : p.Tris)
+  auto meet = [](const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2) {
+    return !((lo1.array() > hi2.array()).any() || (hi1.array() < lo2.array()).any());
+  };
+  const int nt = static_cast<int>(p.Tris.size());
+  x.Tri.resize(nt);
+  for (int i = 0; i < nt; ++i)
   {
-    const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
+    const auto& t = p.Tris[i];
+    auto& G = x.Tri[i];
+    for (int k = 0; k < 3; ++k)
+      G.P[k] = pos(p, t.V[k]);
+    const Vec3* tp = G.P;
     const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
       (tp[0] - tp[2]).squaredNorm() });
-    const double eps = 1e-12 * scale * std::sqrt(scale);
-    gridCells(tp[0], tp[1], tp[2], x.Keys);
-    const Vec3 lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]), hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    G.Eps = 1e-12 * scale * std::sqrt(scale);
+    G.Lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]);
+    G.Hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    const int k = t.V[0] == p.Moved ? 0 : t.V[1] == p.Moved ? 1 : t.V[2] == p.Moved ? 2 : -1;
+    G.RimLo = k < 0 ? G.Lo : tp[(k + 1) % 3].cwiseMin(tp[(k + 2) % 3]);
+    G.RimHi = k < 0 ? G.Hi : tp[(k + 1) % 3].cwiseMax(tp[(k + 2) % 3]);
+  }
+  for (int i = 0; i < nt; ++i)
+  {
+    const auto& t = p.Tris[i];
+    const auto& G = x.Tri[i];
+    gridCells(G.P[0], G.P[1], G.P[2], x.Keys);
     ++x.TestStampNow;
     if (static_cast<int>(x.TestStamp.size()) < M.faceCapacity())
       x.TestStamp.resize(M.faceCapacity(), 0);
@@ -1702,20 +1726,16 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
           continue;
         x.TestStamp[g] = x.TestStampNow; // a face in several cells is tested once
         auto gv = M.faceVertices(g);
-        {
-          const Vec3 &a = M.position(gv[0]), &b = M.position(gv[1]), &c = M.position(gv[2]);
-          const Vec3 glo = a.cwiseMin(b).cwiseMin(c), ghi = a.cwiseMax(b).cwiseMax(c);
-          if ((glo.array() > hi.array()).any() || (ghi.array() < lo.array()).any())
-            continue; // boxes apart
-        }
+        const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+        if (!meet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
+          continue; // boxes apart
         int shared = 0;
         for (int a : gv)
           for (int b : t.V)
             shared += a == b ? 1 : 0;
         if (shared >= 2)
           continue;
-        const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-        if (trianglesCross(tp, up, eps) && !crossedBefore(p, g, eps))
+        if (trianglesCross(G.P, up, G.Eps) && !crossedBefore(p, g, G.Eps))
           return true;
       }
     }
@@ -1728,40 +1748,14 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
   // it properly, so only the edge opposite the centre (its "rim" edge) is tested against the other
   // face, and only where their boxes meet (around a vertex of valence 2048 nearly all pairs are
   // pruned by that; the triangles' own boxes all hold the centre).
-  const int nt = static_cast<int>(p.Tris.size());
-  x.TriLo.resize(nt);
-  x.TriHi.resize(nt);
-  x.RimLo.resize(nt);
-  x.RimHi.resize(nt);
   for (int i = 0; i < nt; ++i)
   {
     const auto& t = p.Tris[i];
-    const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c = pos(p, t.V[2]);
-    x.TriLo[i] = a.cwiseMin(b).cwiseMin(c);
-    x.TriHi[i] = a.cwiseMax(b).cwiseMax(c);
-    const int k = t.V[0] == p.Moved ? 0 : t.V[1] == p.Moved ? 1 : t.V[2] == p.Moved ? 2 : -1;
-    if (k < 0)
-    {
-      x.RimLo[i] = x.TriLo[i]; // (no centre: the whole triangle)
-      x.RimHi[i] = x.TriHi[i];
-      continue;
-    }
-    const Vec3 u = pos(p, t.V[(k + 1) % 3]), w = pos(p, t.V[(k + 2) % 3]);
-    x.RimLo[i] = u.cwiseMin(w);
-    x.RimHi[i] = u.cwiseMax(w);
-  }
-  auto meet = [](const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2) {
-    return !((lo1.array() > hi2.array()).any() || (hi1.array() < lo2.array()).any());
-  };
-  for (int i = 0; i < nt; ++i)
-  {
-    const auto& t = p.Tris[i];
-    Vec3 tp[3];
-    double eps = -1; // (computed when first needed)
+    const auto& G = x.Tri[i];
     for (int j = i + 1; j < nt; ++j)
     {
-      const bool ij = meet(x.RimLo[i], x.RimHi[i], x.TriLo[j], x.TriHi[j]);
-      const bool ji = meet(x.RimLo[j], x.RimHi[j], x.TriLo[i], x.TriHi[i]);
+      const auto& H = x.Tri[j];
+      const bool ij = meet(G.RimLo, G.RimHi, H.Lo, H.Hi), ji = meet(H.RimLo, H.RimHi, G.Lo, G.Hi);
       if (!ij && !ji)
         continue;
       const auto& u = p.Tris[j];
@@ -1776,22 +1770,13 @@ bool Remesher::crossesOtherFaces(const Proposal& p)
           }
       if (shared >= 2)
         continue; // neighbours across an edge: the fold-over test's
-      if (eps < 0)
-      {
-        for (int k = 0; k < 3; ++k)
-          tp[k] = pos(p, t.V[k]);
-        const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
-          (tp[0] - tp[2]).squaredNorm() });
-        eps = 1e-12 * scale * std::sqrt(scale);
-      }
-      const Vec3 up[3] = { pos(p, u.V[0]), pos(p, u.V[1]), pos(p, u.V[2]) };
       bool cross;
       if (shared == 1 && t.V[st] == p.Moved)
-        cross = (ij && segmentCrossesTriangle(tp[(st + 1) % 3], tp[(st + 2) % 3], up[0], up[1], up[2], eps)) ||
-          (ji && segmentCrossesTriangle(up[(su + 1) % 3], up[(su + 2) % 3], tp[0], tp[1], tp[2], eps));
+        cross = (ij && segmentCrossesTriangle(G.P[(st + 1) % 3], G.P[(st + 2) % 3], H.P[0], H.P[1], H.P[2], G.Eps)) ||
+          (ji && segmentCrossesTriangle(H.P[(su + 1) % 3], H.P[(su + 2) % 3], G.P[0], G.P[1], G.P[2], G.Eps));
       else
-        cross = meet(x.TriLo[i], x.TriHi[i], x.TriLo[j], x.TriHi[j]) && trianglesCross(tp, up, eps);
-      if (cross && !oldPairCrossed(p, i, j, eps))
+        cross = meet(G.Lo, G.Hi, H.Lo, H.Hi) && trianglesCross(G.P, H.P, G.Eps);
+      if (cross && !oldPairCrossed(p, i, j, G.Eps))
         return true;
     }
   }
