@@ -252,6 +252,21 @@ inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
   return (b - a).cross(c - a).dot(d - a);
 }
 
+/// The ends of a segment, at signed plane distances (orient3d) dp and dq, lie strictly on both sides
+/// of the plane, by more than eps.
+inline bool endsAcrossPlane(double dp, double dq, double eps)
+{
+  return (dp > eps && dq < -eps) || (dp < -eps && dq > eps);
+}
+
+/// For a segment [p, q] across the plane of (a, b, c): it meets the plane inside the triangle or
+/// within eps of one of its edges.
+inline bool passesWithinEdges(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double eps)
+{
+  const double s0 = orient3d(p, q, a, b), s1 = orient3d(p, q, b, c), s2 = orient3d(p, q, c, a);
+  return (s0 >= -eps && s1 >= -eps && s2 >= -eps) || (s0 <= eps && s1 <= eps && s2 <= eps);
+}
+
 /// True if segment [p, q] crosses triangle (a, b, c): its ends strictly on both sides of the plane
 /// (by more than eps: a segment that only touches the plane, or lies in it, is not a crossing), and
 /// the point where it crosses the plane inside the triangle or within eps of one of its edges.
@@ -262,11 +277,8 @@ inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 inline bool segmentCrossesTriangle(
   const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double eps)
 {
-  const double dp = orient3d(a, b, c, p), dq = orient3d(a, b, c, q);
-  if (!((dp > eps && dq < -eps) || (dp < -eps && dq > eps)))
-    return false;
-  const double s0 = orient3d(p, q, a, b), s1 = orient3d(p, q, b, c), s2 = orient3d(p, q, c, a);
-  return (s0 >= -eps && s1 >= -eps && s2 >= -eps) || (s0 <= eps && s1 <= eps && s2 <= eps);
+  return endsAcrossPlane(orient3d(a, b, c, p), orient3d(a, b, c, q), eps) &&
+    passesWithinEdges(p, q, a, b, c, eps);
 }
 
 /// True if two triangles cross: an edge of one passes through the other (segmentCrossesTriangle(),
@@ -274,10 +286,22 @@ inline bool segmentCrossesTriangle(
 /// are not reported.
 inline bool trianglesCross(const Vec3 t[3], const Vec3 u[3], double eps)
 {
+  // The corners' sides of the other plane, each computed once (segmentCrossesTriangle()'s first two
+  // orientations, the same expressions): most pairs have no edge across the other's plane at all.
+  double dt[3], du[3];
   for (int k = 0; k < 3; ++k)
-    if (segmentCrossesTriangle(t[k], t[(k + 1) % 3], u[0], u[1], u[2], eps) ||
-      segmentCrossesTriangle(u[k], u[(k + 1) % 3], t[0], t[1], t[2], eps))
+  {
+    dt[k] = orient3d(u[0], u[1], u[2], t[k]);
+    du[k] = orient3d(t[0], t[1], t[2], u[k]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const int l = (k + 1) % 3;
+    if (endsAcrossPlane(dt[k], dt[l], eps) && passesWithinEdges(t[k], t[l], u[0], u[1], u[2], eps))
       return true;
+    if (endsAcrossPlane(du[k], du[l], eps) && passesWithinEdges(u[k], u[l], t[0], t[1], t[2], eps))
+      return true;
+  }
   return false;
 }
 
