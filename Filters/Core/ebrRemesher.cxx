@@ -474,16 +474,21 @@ private:
   bool checkGeometry(const Proposal& p, double& newMin) const;
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v) const; ///< smallest angle of the faces around v
-  bool certify(const Proposal& p, Certificate& c);
-  void prepareInputFaces(const Proposal& p, Certificate& c);
-  bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane);
+  struct OpScratch;
+  struct Box;
+  /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
+  /// place of the remesh the decision looked at beyond the proposal's own faces.
+  bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
+  bool certify(const Proposal& p, Certificate& c) { return certify(p, c, Op[0]); }
+  void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
+  bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
-  int RingStamp = 0; // prepareInputFaces(): the faces a proposal replaces and those around them
   std::unique_ptr<TaskLanes> Lanes;
   Certificate Cert; // the operators' certificate (one at a time: no operator runs inside another)
-  void addFacesAround(int v, int stamp, std::vector<Cand>& out);
+  void addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x);
   void commit(const Proposal& p, Certificate& c);
-  void proposeCollapse(int h, const Vec3& at, Proposal& p) const;
+  void proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
+  void proposeCollapse(int h, const Vec3& at, Proposal& p) const { proposeCollapse(h, at, p, TmpFaces); }
   void proposeRelocation(int v, const Vec3& at, Proposal& p) const;
   void proposeFlip(int e, Proposal& p) const;
 
@@ -564,9 +569,12 @@ private:
       n += x.*m;
     return n;
   }
-  int VRowNow = 0;
+  // Stamp of the distance rows of one certify() call (OpScratch::VRow): unique over all calls, also
+  // when two decide at once, since each lane's rows are kept under it.
+  std::atomic<int> VRowCounter{ 0 };
+  /// `vrow`: with sharedRows, the certify() call's stamp of its rows (OpScratch::VRow).
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-    std::vector<int>& witnesses, int lane, bool sharedRows = false);
+    std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0);
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   Vec3 projectToInput(const Vec3& x, int hint) const;
@@ -595,10 +603,6 @@ private:
   std::vector<std::vector<int>> InWit;
   std::vector<double> InErr;
   std::vector<std::vector<int>> Refs;
-  std::vector<int> InStamp;
-  int InStampNow = 0;
-  std::vector<int> FaceStamp;
-  int FaceStampNow = 0;
 
   MinHeap FaceHeap, EdgeHeap;
   std::vector<int> Queued; // per face: the version it waits in FaceHeap with, or -1
@@ -628,8 +632,6 @@ private:
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
   bool Aborted = false;
-  double PhaseSec[3] = { 0, 0, 0 }; // trace: vertex, screening, tasks seconds
-  long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
@@ -647,7 +649,8 @@ private:
   double GridExtent = 1;
   int GridFaces = 0;
   void gridRemove(int f);
-  bool crossesOtherFaces(const Proposal& p);
+  struct CrossScratch;
+  bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
   bool crossedBefore(const Proposal& p, int g, double eps) const;
   bool oldPairCrossed(const Proposal& p, int i, int j, double eps) const;
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
@@ -666,15 +669,101 @@ private:
     };
     std::vector<Geometry> Tri;
   };
-  CrossScratch Cross;
+
+  // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
+  // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
+  // others serve collapsePass(), whose helper lane decides the next edge of the queue while the
+  // calling thread decides this one (Inline: the certify() tasks of such a decision run one after
+  // the other on its own lane, Lane). The counters are summed for the trace.
+  struct alignas(64) OpScratch
+  {
+    std::vector<int> FaceStamp; // per remesh face
+    int FaceStampNow = 0;
+    int RingStamp = 0; // prepareInputFaces(): the faces a proposal replaces and those around them
+    std::vector<int> InStamp; // per input face
+    int InStampNow = 0;
+    std::vector<int> ScreenStamp; // per remesh vertex
+    int ScreenStampNow = 0;
+    // prepareInputFaces()' candidate list, kept between calls: the new triangles and the faces
+    // around the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
+    std::vector<Cand> CertAll;
+    size_t CertBaseSize = 0;
+    int VRow = 0; // this call's distance-row stamp (VRowCounter)
+    CrossScratch Cross;
+    std::vector<int> TmpFaces, Ring;
+    int Lane = 0;
+    bool Inline = false;
+    double PhaseSec[3] = { 0, 0, 0 }; // trace: vertex, screening, tasks seconds
+    long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
+    void fit(int faces, int vertices, int inputFaces)
+    {
+      if (static_cast<int>(FaceStamp.size()) < faces)
+        FaceStamp.resize(faces, 0);
+      if (static_cast<int>(ScreenStamp.size()) < vertices)
+        ScreenStamp.resize(vertices, 0);
+      if (static_cast<int>(InStamp.size()) < inputFaces)
+        InStamp.resize(inputFaces, 0);
+    }
+  };
+  std::vector<OpScratch> Op = std::vector<OpScratch>(1);
+  long long osum(long long OpScratch::*m) const
+  {
+    long long n = 0;
+    for (const auto& x : Op)
+      n += x.*m;
+    return n;
+  }
+  double osec(int k) const
+  {
+    double t = 0;
+    for (const auto& x : Op)
+      t += x.PhaseSec[k];
+    return t;
+  }
+  // An axis-aligned box, closed: two boxes that share a point meet.
+  struct Box
+  {
+    Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
+    void add(const Vec3& p)
+    {
+      Lo = Lo.cwiseMin(p);
+      Hi = Hi.cwiseMax(p);
+    }
+    bool meets(const Box& o) const
+    {
+      return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
+    }
+  };
+  void addFace(Box& b, int f) const
+  {
+    for (int v : M.faceVertices(f))
+      b.add(M.position(v));
+  }
+  void addInputFace(Box& b, int t) const
+  {
+    for (int v : InT[t])
+      b.add(InP[v]);
+  }
+
+  // A collapse decided but not yet made (queryCollapse(), actCollapse()).
+  struct CollapseQuery
+  {
+    int H = Invalid; // the halfedge to collapse (its head survives)
+    Vec3 At;         // where the survivor goes
+    Proposal P;
+    Certificate Cert;
+    Box Read; // with tracking: every place of the remesh the decision read
+  };
+  CollapseQuery CQ[2];
+  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, CollapseQuery& q, bool track);
+  int actCollapse(CollapseQuery& q, Box* wrote);
+  // Whether collapsePass() decides two edges at once (two lanes, no seams: a seam vertex's copies
+  // are read through the link condition, which the footprint boxes do not follow).
+  bool PairedCollapses = false;
+  long long PairsRun = 0, PairsKept = 0; // trace
 
   // scratch
-  mutable std::vector<int> TmpFaces, TmpOut, ScreenStamp;
-  int ScreenStampNow = 0;
-  // prepareInputFaces()' candidate list, kept between calls: the new triangles and the faces around
-  // the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
-  std::vector<Cand> CertAll;
-  size_t CertBaseSize = 0;
+  mutable std::vector<int> TmpFaces, TmpOut;
 };
 
 // ================================================================================================
@@ -708,6 +797,12 @@ bool Remesher::setUp()
   }
   S.seamEdges = rep.seamEdges;
   S.reorientedFaces = rep.reorientedFaces;
+  {
+    bool copies = false;
+    for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
+      copies = M.nextCopy(v) != v;
+    PairedCollapses = Lanes && Lanes->lanes() > 1 && !copies;
+  }
   if (rep.seamEdges > 0)
   {
     std::ostringstream w;
@@ -795,10 +890,10 @@ bool Remesher::setUp()
     VI[v].D = 0;
     VI[v].F = TmpFaces.empty() ? Invalid : TmpFaces[0];
   }
-  InStamp.assign(nt, 0);
   for (auto& x : Sc)
     x.PatchStamp.assign(nt, 0);
-  FaceStamp.assign(M.faceCapacity(), 0);
+  for (auto& x : Op)
+    x.fit(M.faceCapacity(), M.vertexCapacity(), nt);
   GridKeys.assign(M.faceCapacity(), {});
   gridRebuild();
   double mn = 180;
@@ -1260,7 +1355,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // input face under hundreds of small remesh faces was measured at 2 million entries per
 // certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-  std::vector<int>& witnesses, int lane, bool sharedRows)
+  std::vector<int>& witnesses, int lane, bool sharedRows, int vrow)
 {
   Scratch& s = Sc[lane];
   const int nc = static_cast<int>(cands.size());
@@ -1293,12 +1388,12 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         s.VRowStamp.assign(InP.size(), 0);
         s.VRowOffset.assign(InP.size(), 0);
       }
-      if (s.VRowBase != VRowNow)
+      if (s.VRowBase != vrow)
       {
-        s.VRowBase = VRowNow;
+        s.VRowBase = vrow;
         s.VRowData.clear();
       }
-      if (s.VRowStamp[v] == VRowNow)
+      if (s.VRowStamp[v] == vrow)
       {
         std::copy_n(s.VRowData.begin() + s.VRowOffset[v], nc, row);
         continue;
@@ -1312,7 +1407,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       // first use of this corner in this certify() call: keep its row
       s.VRowOffset[v] = static_cast<int>(s.VRowData.size());
       s.VRowData.insert(s.VRowData.end(), row, row + nc);
-      s.VRowStamp[v] = VRowNow;
+      s.VRowStamp[v] = vrow;
     }
   }
   if (s.RootIdx.size() < static_cast<size_t>(nc))
@@ -1677,12 +1772,11 @@ bool Remesher::crossedBefore(const Proposal& p, int g, double eps) const
 // Geometry constraint, global part: no new triangle may cross a face of the rest of the remesh
 // (faces sharing an edge with it are left to the fold-over test), unless a face it replaces crossed
 // that face already.
-bool Remesher::crossesOtherFaces(const Proposal& p)
+bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
 {
-  // (its own stamps: it runs as a task of certify(), beside others)
-  CrossScratch& x = Cross;
-  if (x.Stamp.size() < FaceStamp.size())
-    x.Stamp.resize(FaceStamp.size(), 0);
+  // (its own stamps, x: it runs as a task of certify(), beside others)
+  if (static_cast<int>(x.Stamp.size()) < M.faceCapacity())
+    x.Stamp.resize(M.faceCapacity(), 0);
   const int own = ++x.StampNow;
   for (int f : p.OldFaces)
     x.Stamp[f] = own;
@@ -1802,13 +1896,13 @@ bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps) const
 }
 
 // Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.
-void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out)
+void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x)
 {
-  M.vertexFaces(v, TmpFaces);
-  for (int f : TmpFaces)
-    if (FaceStamp[f] != stamp)
+  M.vertexFaces(v, x.TmpFaces);
+  for (int f : x.TmpFaces)
+    if (x.FaceStamp[f] != stamp)
     {
-      FaceStamp[f] = stamp;
+      x.FaceStamp[f] = stamp;
       auto fv = M.faceVertices(f);
       out.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f);
     }
@@ -1816,16 +1910,18 @@ void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out)
 
 // Fidelity constraint of a proposal: every new triangle and every input face whose certificate
 // names a removed or changed face must be certified within delta.
-bool Remesher::certify(const Proposal& p, Certificate& c)
+bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read)
 {
-  ++CertifyCalls;
+  ++x.CertifyCalls;
+  x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+  const int lane0 = x.Lane; // (the deciding thread's lane: its queries' scratch)
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
   auto lap = [&](int k) {
     if (Trace > 0)
     {
       auto t1 = Clock::now();
-      PhaseSec[k] += std::chrono::duration<double>(t1 - t0).count();
+      x.PhaseSec[k] += std::chrono::duration<double>(t1 - t0).count();
       t0 = t1;
     }
   };
@@ -1836,10 +1932,10 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   // of a certificate that succeeds is written)
   if (p.Moved != Invalid)
   {
-    c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F);
+    c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F, Invalid, Invalid, true, lane0);
     if (c.MovedInfo.D > Delta)
     {
-      ++FailVertex;
+      ++x.FailVertex;
       lap(0);
       return false;
     }
@@ -1856,16 +1952,14 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   // certificate already bounds it; an edge at the moved vertex is tested once, though two new
   // triangles share it. (Every proposal with a moved vertex, a collapse or a relocation, makes only
   // triangles at that vertex.)
-  ++ScreenStampNow;
-  if (static_cast<int>(ScreenStamp.size()) < M.vertexCapacity())
-    ScreenStamp.resize(M.vertexCapacity(), 0);
+  ++x.ScreenStampNow;
   for (const auto& t : p.Tris)
   {
     const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c3 = pos(p, t.V[2]);
     const int ha = info(t.V[0]).F, hb = info(t.V[1]).F, hc = info(t.V[2]).F;
     // (exact where a local answer would reject: local-only screening was measured to reject enough
     // good collapses to cost 45% more vertices on the lion head)
-    bool far = queryNear((a + b + c3) / 3.0, ha, hb, hc).D > Delta;
+    bool far = queryNear((a + b + c3) / 3.0, ha, hb, hc, true, lane0).D > Delta;
     for (int k = 0; k < 3 && !far; ++k)
     {
       const int u = t.V[k], w = t.V[(k + 1) % 3];
@@ -1874,33 +1968,43 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
         if (u != p.Moved && w != p.Moved)
           continue;
         const int other = u == p.Moved ? w : u;
-        if (ScreenStamp[other] == ScreenStampNow)
+        if (x.ScreenStamp[other] == x.ScreenStampNow)
           continue;
-        ScreenStamp[other] = ScreenStampNow;
+        x.ScreenStamp[other] = x.ScreenStampNow;
       }
-      far = queryNear(0.5 * (pos(p, u) + pos(p, w)), info(u).F, info(w).F).D > Delta;
+      far = queryNear(0.5 * (pos(p, u) + pos(p, w)), info(u).F, info(w).F, Invalid, true, lane0).D > Delta;
     }
     if (far)
     {
-      ++FailScreen;
+      ++x.FailScreen;
       lap(1);
       return false;
     }
   }
   lap(1);
   // input -> remesh: the input faces whose witnesses are removed or changed
-  ++InStampNow;
+  ++x.InStampNow;
   for (int f : p.OldFaces)
   {
     for (int t : Refs[f])
     {
-      if (InStamp[t] == InStampNow)
+      if (x.InStamp[t] == x.InStampNow)
         continue;
       const auto& w = InWit[t];
       if (std::find(w.begin(), w.end(), f) == w.end())
         continue; // stale back-reference
-      InStamp[t] = InStampNow;
+      x.InStamp[t] = x.InStampNow;
       c.Affected.push_back(t);
+    }
+  }
+  if (read)
+  {
+    // (what the input-face certificates read: those faces' witnesses)
+    for (int t : c.Affected)
+    {
+      addInputFace(*read, t);
+      for (int w : InWit[t])
+        addFace(*read, w);
     }
   }
   // What is left are independent bounds and tests: each new triangle against the input (remesh to
@@ -1915,7 +2019,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
   // InputFacesPerTask to a task, most being quick).
   const int nr = static_cast<int>(p.Tris.size()), na = static_cast<int>(c.Affected.size());
   const int nc = (na + InputFacesPerTask - 1) / InputFacesPerTask, nt = nr + nc + 1;
-  const bool oneLane = Lanes->lanes() == 1;
+  const bool oneLane = x.Inline || Lanes->lanes() == 1;
   bool crossHit = false;
   std::atomic<int> prepared{ 0 }; // 0 not yet, 1 being made, 2 made, 3 failed (threw)
   auto prepare = [&]() {
@@ -1924,7 +2028,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     {
       try
       {
-        prepareInputFaces(p, c);
+        prepareInputFaces(p, c, x);
       }
       catch (...)
       {
@@ -1938,7 +2042,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
       cpuRelax(spins);
     return state == 2;
   };
-  const bool ok = Lanes->run(nt, [&](int j, int lane) {
+  auto task = [&](int j, int lane) {
     const int k = oneLane ? j : (j == 0 ? nt - 1 : j - 1); // (k: the one-lane order)
     if (k < nr)
     {
@@ -1953,13 +2057,22 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
         return false;
       const int first = (k - nr) * InputFacesPerTask;
       for (int i = first; i < std::min(na, first + InputFacesPerTask); ++i)
-        if (Lanes->failed() || !certifyInputFace(p, c, i, lane))
+        if ((!x.Inline && Lanes->failed()) || !certifyInputFace(p, c, i, lane, x))
           return false; // (another task failed meanwhile: so does the batch)
       return true;
     }
-    crossHit = crossesOtherFaces(p);
+    crossHit = crossesOtherFaces(p, x.Cross);
     return !crossHit;
-  });
+  };
+  bool ok = true;
+  if (x.Inline)
+  {
+    // (a decision on a helper lane of collapsePass(): its tasks in the one-lane order, here)
+    for (int j = 0; j < nt && ok; ++j)
+      ok = task(j, lane0);
+  }
+  else
+    ok = Lanes->run(nt, task);
   lap(2);
   if (!ok)
   {
@@ -1971,11 +2084,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
     for (double b : c.AffectedBound)
       i2r = i2r || b > Delta;
     if (r2i)
-      ++FailR2I;
+      ++x.FailR2I;
     else if (i2r)
-      ++FailI2R;
+      ++x.FailI2R;
     else if (crossHit)
-      ++FailCrossing;
+      ++x.FailCrossing;
   }
   return ok;
 }
@@ -1986,43 +2099,43 @@ bool Remesher::certify(const Proposal& p, Certificate& c)
 // crossing tasks of the same batch: it writes FaceStamp, FaceStampNow, RingStamp, TmpFaces,
 // CertAll, CertBaseSize, VRowNow, and in c sorts Affected and sizes AffectedBound and Witnesses,
 // none of which those tasks read (the other input-face tasks wait for it).
-void Remesher::prepareInputFaces(const Proposal& p, Certificate& c)
+void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x)
 {
   std::sort(c.Affected.begin(), c.Affected.end());
   // (NaN until a task writes it: the trace's failure count reads it)
   c.AffectedBound.assign(c.Affected.size(), std::numeric_limits<double>::quiet_NaN());
   c.Witnesses.resize(c.Affected.size());
-  std::vector<Cand>& all = CertAll;
+  std::vector<Cand>& all = x.CertAll;
   all.clear();
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
     const auto& t = p.Tris[k];
     all.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
   }
-  ++FaceStampNow;
-  RingStamp = FaceStampNow;
+  ++x.FaceStampNow;
+  x.RingStamp = x.FaceStampNow;
   for (int f : p.OldFaces)
-    FaceStamp[f] = RingStamp;
+    x.FaceStamp[f] = x.RingStamp;
   for (const auto& t : p.Tris)
     for (int v : t.V)
-      addFacesAround(v, RingStamp, all);
-  CertBaseSize = all.size();
+      addFacesAround(v, x.RingStamp, all, x);
+  x.CertBaseSize = all.size();
   // one candidate list for all affected faces (the patch and every outside witness), so that the
   // distance rows of their shared corners are computed once (per thread)
-  ++FaceStampNow;
+  ++x.FaceStampNow;
   for (int u : c.Affected)
     for (int w : InWit[u])
-      if (FaceStamp[w] != RingStamp && FaceStamp[w] != FaceStampNow)
+      if (x.FaceStamp[w] != x.RingStamp && x.FaceStamp[w] != x.FaceStampNow)
       {
-        FaceStamp[w] = FaceStampNow;
+        x.FaceStamp[w] = x.FaceStampNow;
         auto fv = M.faceVertices(w);
         all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
       }
-  ++VRowNow;
+  x.VRow = ++VRowCounter;
 }
 
 // The certificate of the affected input face c.Affected[i] (a task of certify()).
-bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int lane)
+bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x)
 {
   const int t = c.Affected[i];
   // Quick certificate: one candidate within the bound of all three corners bounds the whole face
@@ -2043,7 +2156,7 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
   };
   for (int w : InWit[t])
   {
-    if (FaceStamp[w] != RingStamp)
+    if (x.FaceStamp[w] != x.RingStamp)
     {
       auto fv = M.faceVertices(w); // unchanged face away from the patch
       if (covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w))
@@ -2053,9 +2166,9 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
       }
       continue;
     }
-    for (size_t k = 0; k < CertBaseSize; ++k) // the face itself, or the new triangle that keeps its id
+    for (size_t k = 0; k < x.CertBaseSize; ++k) // the face itself, or the new triangle that keeps its id
     {
-      const Cand& b = CertAll[k];
+      const Cand& b = x.CertAll[k];
       if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
       {
         if (covers(b.A, b.B, b.C, b.Ref)) // (once per face: unprepared)
@@ -2067,7 +2180,7 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
       }
     }
   }
-  const double b = boundInputTriangle(t, CertAll, Delta, Inf, c.Witnesses[i], lane, true);
+  const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow);
   c.AffectedBound[i] = b;
   return b <= Delta;
 }
@@ -2079,7 +2192,6 @@ void Remesher::commit(const Proposal& p, Certificate& c)
   {
     FErr.resize(nf, 0.0);
     Refs.resize(nf);
-    FaceStamp.resize(nf, 0);
   }
   if (static_cast<int>(VI.size()) < M.vertexCapacity())
     VI.resize(M.vertexCapacity());
@@ -2118,17 +2230,17 @@ void Remesher::commit(const Proposal& p, Certificate& c)
 
 // ================================================================================================
 // Proposals: which faces go, which triangles come
-void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p) const
+void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const
 {
   p.clear();
   const int v0 = M.from(h), v1 = M.to(h);
   const int fl = M.face(h), fr = M.face(Mesh::twin(h));
   p.Moved = v1;
   p.MovedPos = at;
-  M.vertexFaces(v0, TmpFaces);
-  p.OldFaces = TmpFaces;
-  M.vertexFaces(v1, TmpFaces);
-  for (int f : TmpFaces)
+  M.vertexFaces(v0, tmp);
+  p.OldFaces = tmp;
+  M.vertexFaces(v1, tmp);
+  for (int f : tmp)
     if (f != fl && f != fr)
       p.OldFaces.push_back(f);
   for (int f : p.OldFaces)
@@ -2199,6 +2311,50 @@ void Remesher::proposeFlip(int e, Proposal& p) const
 // (quality: the new patch must beat it); in simplification the guard angle applies instead.
 int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 {
+  CollapseQuery& q = CQ[0];
+  if (!queryCollapse(h, alpha, simplifying, Op[0], q, false))
+    return Invalid;
+  return actCollapse(q, nullptr);
+}
+
+// The query of a collapse of h's edge: true, with the collapse decided in q (halfedge, position,
+// proposal, certificate), if one of the tried positions passes every constraint. It changes
+// nothing but x, q and the lanes' scratch, so two of them can run at once (collapsePass()). With
+// `track`, q.Read gets every place of the remesh it read (see collapsePass()).
+bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, CollapseQuery& q, bool track)
+{
+  if (track)
+  {
+    // the faces around the edge's vertices and around their neighbours (the proposals' faces,
+    // the link condition and valences, the certificates' rings): every vertex of the faces around
+    // the edge, and every neighbour of those (the corners of the faces around them)
+    q.Read = Box();
+    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    const int seen = ++x.ScreenStampNow; // (the stamp of the ring's vertices)
+    for (int v : { M.from(h), M.to(h) })
+    {
+      M.vertexFaces(v, x.TmpFaces);
+      for (int f : x.TmpFaces)
+        for (int u : M.faceVertices(f))
+          if (x.ScreenStamp[u] != seen)
+          {
+            x.ScreenStamp[u] = seen;
+            x.Ring.push_back(u);
+          }
+    }
+    for (int u : x.Ring)
+    {
+      q.Read.add(M.position(u));
+      M.outgoing(u, x.TmpFaces);
+      for (int o : x.TmpFaces)
+        q.Read.add(M.position(M.to(o)));
+    }
+    x.Ring.clear();
+    // the faces whose queue entries protect the edge's vertices (the coarsening's quality rule)
+    for (int v : { M.from(h), M.to(h) })
+      if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !M.isDeletedFace(SplitCause[v]))
+        addFace(q.Read, SplitCause[v]);
+  }
   const int va = M.from(h), vb = M.to(h);
   struct Try
   {
@@ -2237,8 +2393,8 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
       add(pr, true);
     }
   }
-  Proposal p;
-  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
+  Proposal& p = q.P;
+  Certificate& c = q.Cert; // (kept between calls: its vectors keep their storage)
   // quality constraint of a collapse proposal
   double oldMin = -1; // (computed when first needed)
   auto qualityOk = [&](const Proposal& prop, int hh) {
@@ -2266,8 +2422,10 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
   };
   for (int i = 0; i < n; ++i)
   {
-    const int hh = tries[i].H, keep = M.to(hh);
-    proposeCollapse(hh, tries[i].P, p);
+    const int hh = tries[i].H;
+    proposeCollapse(hh, tries[i].P, p, x.TmpFaces);
+    if (track)
+      q.Read.add(tries[i].P);
     if (!qualityOk(p, hh))
       continue;
     // After a collapse the surviving vertex is optimised for fidelity (least squares); the optimised
@@ -2280,8 +2438,10 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
       if ((opt - at).norm() >= 1e-3 * Delta)
       {
         Proposal po;
-        proposeCollapse(hh, opt, po);
-        if (qualityOk(po, hh) && certify(po, c))
+        proposeCollapse(hh, opt, po, x.TmpFaces);
+        if (track)
+          q.Read.add(opt);
+        if (qualityOk(po, hh) && certify(po, c, x, track ? &q.Read : nullptr))
         {
           p = po;
           at = opt;
@@ -2289,15 +2449,42 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
         }
       }
     }
-    if (!ok && !certify(p, c))
+    if (!ok && !certify(p, c, x, track ? &q.Read : nullptr))
       continue;
-    M.collapse(hh);
-    M.setPosition(keep, at);
-    commit(p, c);
-    return keep;
+    q.H = hh;
+    q.At = at;
+    return true;
   }
-  return Invalid;
+  return false;
 }
+
+// The act of a decided collapse: makes it, commits its certificate, returns the survivor. With
+// `wrote`, that box gets every place of the remesh the collapse changes (what the decision read
+// of the survivor's faces and input faces, at the faces' old and new places).
+int Remesher::actCollapse(CollapseQuery& q, Box* wrote)
+{
+  const int keep = M.to(q.H);
+  if (wrote)
+  {
+    *wrote = Box();
+    for (int f : q.P.OldFaces)
+      addFace(*wrote, f); // (the corners keep their places but the survivor's; its new one:)
+    wrote->add(q.At);
+    for (size_t i = 0; i < q.Cert.Affected.size(); ++i)
+    {
+      addInputFace(*wrote, q.Cert.Affected[i]);
+      for (int r : q.Cert.Witnesses[i])
+        if (r >= 0)
+          addFace(*wrote, r); // (its back-references change)
+    }
+  }
+  M.collapse(q.H);
+  M.setPosition(keep, q.At);
+  commit(q.P, q.Cert);
+  return keep;
+}
+
+
 
 bool Remesher::tryFlip(int e, double margin)
 {
@@ -2525,7 +2712,6 @@ bool Remesher::splitLongestSide(int f, double alpha)
     const int nf = M.faceCapacity();
     FErr.resize(nf, 0.0);
     Refs.resize(nf);
-    FaceStamp.resize(nf, 0);
     const auto& added = M.lastNewFaces(); // the half of fh (if any) first, then the half of fo
     size_t k = 0;
     for (int parent : { fh, fo })
@@ -2654,27 +2840,83 @@ void Remesher::collapsePass(bool simplifying)
     }
   const double total = static_cast<double>(EdgeHeap.size());
   long long pops = 0;
+  const double alpha = simplifying ? 0 : need;
   // (a report at the start too: a short pass would otherwise not report at all, and the callback
   // could not stop it)
   if (!reportProgress(0.0))
     return;
-  while (!EdgeHeap.empty())
-  {
-    HeapEntry en = EdgeHeap.top();
-    EdgeHeap.pop();
-    if ((++pops & 255) == 0 && !reportProgress(std::min(1.0, pops / (3.0 * total))))
-      return;
-    if (M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id])
-      continue;
-    const int keep = tryCollapse(2 * en.Id, simplifying ? 0 : need, simplifying);
-    if (keep == Invalid)
-      continue;
+  auto stale = [&](const HeapEntry& en) { return M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id]; };
+  // The next entry that is not stale (false when none is left, or the progress callback stopped).
+  bool stopped = false;
+  auto next = [&](HeapEntry& en) {
+    while (!EdgeHeap.empty())
+    {
+      en = EdgeHeap.top();
+      EdgeHeap.pop();
+      if ((++pops & 255) == 0 && !reportProgress(std::min(1.0, pops / (3.0 * total))))
+      {
+        stopped = true;
+        return false;
+      }
+      if (!stale(en))
+        return true;
+    }
+    return false;
+  };
+  auto made = [&](int keep) {
     ++(simplifying ? S.simplifyCollapses : S.coarseningCollapses);
     if (!simplifying)
       Survivors.push_back(keep);
     if (2 * M.numFaces() < GridFaces)
       gridRebuild();
     pushEdgesAround(keep);
+  };
+  HeapEntry a, b;
+  while (next(a))
+  {
+    // Two edges at once (PairedCollapses): this one (a) and the next one of the queue (b) are
+    // decided together, each on its own lane, both against the mesh as it is now. a's decision is
+    // the one a pass of one edge at a time makes. b's is too when a is not made (nothing changed).
+    // When a is made, b's decision is still that of one edge at a time if b is still the next
+    // edge of the queue (no edge a pushed comes first) and a changed nothing that b's decision
+    // read: the boxes of what a wrote and of what b read do not meet. Otherwise b goes back to the
+    // queue and is decided again. Either way the pass makes the collapses, in the order, of one
+    // edge at a time, whichever lane decided what, and so the same mesh.
+    if (!PairedCollapses || !next(b))
+    {
+      if (stopped)
+        return;
+      const int keep = tryCollapse(2 * a.Id, alpha, simplifying);
+      if (keep != Invalid)
+        made(keep);
+      continue;
+    }
+    bool decided[2] = { false, false };
+    const HeapEntry pair[2] = { a, b };
+    ++PairsRun;
+    Lanes->run(2, [&](int j, int lane) {
+      OpScratch& x = Op[lane];
+      x.Inline = true; // (no tasks of its own: both lanes are deciding)
+      decided[j] = queryCollapse(2 * pair[j].Id, alpha, simplifying, x, CQ[j], j == 1);
+      x.Inline = false;
+      return true;
+    });
+    if (decided[0])
+    {
+      Box wrote;
+      made(actCollapse(CQ[0], &wrote));
+      while (!EdgeHeap.empty() && stale(EdgeHeap.top()))
+        EdgeHeap.pop(); // (what the next pop would skip)
+      const bool bNext = !stale(b) && (EdgeHeap.empty() || !(b > EdgeHeap.top()));
+      if (!bNext || wrote.meets(CQ[1].Read))
+      {
+        EdgeHeap.push(b);
+        continue;
+      }
+    }
+    ++PairsKept;
+    if (decided[1])
+      made(actCollapse(CQ[1], nullptr));
   }
 }
 
@@ -3035,10 +3277,12 @@ void Remesher::extract()
     if (InErr[t] <= i2r)
       break;
     cands.clear();
-    ++FaceStampNow;
+    OpScratch& x = Op[0];
+    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    ++x.FaceStampNow;
     for (int w : InWit[t])
       for (int v : M.faceVertices(w))
-        addFacesAround(v, FaceStampNow, cands);
+        addFacesAround(v, x.FaceStampNow, cands, x);
     double b = boundInputTriangle(t, cands, Inf, tol, wit, 0);
     i2r = std::max(i2r, std::min(b, InErr[t]));
   }
@@ -3078,6 +3322,9 @@ bool Remesher::run()
     S.threads = threads;
     LockQuery = threads > 1;
     Sc.resize(threads);
+    Op.resize(threads);
+    for (int k = 0; k < threads; ++k)
+      Op[k].Lane = k;
   }
   if (!setUp())
     return false;
@@ -3087,10 +3334,10 @@ bool Remesher::run()
       return;
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
-      std::chrono::duration<double>(now - last).count(), CertifyCalls, FailScreen, FailVertex, FailR2I, FailI2R, M.numVertices());
-    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld\n", S.iterations, FailCrossing);
+      std::chrono::duration<double>(now - last).count(), osum(&OpScratch::CertifyCalls), osum(&OpScratch::FailScreen), osum(&OpScratch::FailVertex), osum(&OpScratch::FailR2I), osum(&OpScratch::FailI2R), M.numVertices());
+    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, collapse pairs decided %lld (second kept %lld)\n", S.iterations, osum(&OpScratch::FailCrossing), PairsRun, PairsKept);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
-    std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", PhaseSec[0], PhaseSec[1], PhaseSec[2]);
+    std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
     std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));
     last = now;
   };
