@@ -473,7 +473,8 @@ private:
   double faceMinAngle(int f) const;
   bool checkGeometry(const Proposal& p, double& newMin) const;
   double oldMinAngle(const Proposal& p) const;
-  double ringMinAngle(int v) const; ///< smallest angle of the faces around v
+  double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
+  double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }
   struct OpScratch;
   struct Box;
   /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
@@ -489,7 +490,8 @@ private:
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
   void proposeCollapse(int h, const Vec3& at, Proposal& p) const { proposeCollapse(h, at, p, TmpFaces); }
-  void proposeRelocation(int v, const Vec3& at, Proposal& p) const;
+  void proposeRelocation(int v, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
+  void proposeRelocation(int v, const Vec3& at, Proposal& p) const { proposeRelocation(v, at, p, TmpFaces); }
   void proposeFlip(int e, Proposal& p) const;
 
   // ---- error measure
@@ -744,23 +746,103 @@ private:
     for (int v : InT[t])
       b.add(InP[v]);
   }
-
-  // A collapse decided but not yet made (queryCollapse(), actCollapse()).
-  struct CollapseQuery
+  // Adds every vertex of the faces around v0 and v1 (v1 may be Invalid) and every neighbour of
+  // those: the corners of the faces around v0, v1 and around their neighbours.
+  void addTwoRings(int v0, int v1, OpScratch& x, Box& b) const
   {
-    int H = Invalid; // the halfedge to collapse (its head survives)
-    Vec3 At;         // where the survivor goes
+    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    const int seen = ++x.ScreenStampNow; // (the stamp of the ring's vertices)
+    for (int v : { v0, v1 })
+    {
+      if (v == Invalid)
+        continue;
+      M.vertexFaces(v, x.TmpFaces);
+      for (int f : x.TmpFaces)
+        for (int u : M.faceVertices(f))
+          if (x.ScreenStamp[u] != seen)
+          {
+            x.ScreenStamp[u] = seen;
+            x.Ring.push_back(u);
+          }
+    }
+    for (int u : x.Ring)
+    {
+      b.add(M.position(u));
+      M.outgoing(u, x.TmpFaces);
+      for (int o : x.TmpFaces)
+        b.add(M.position(M.to(o)));
+    }
+    x.Ring.clear();
+  }
+  // What an operator changes, for the boxes of collapsePass() and finalRelocation(): the corners
+  // of the faces it replaces (at their old places), the moved vertex's new place, the input faces
+  // whose certificates it rewrites and their witnesses (whose back-references change).
+  Box changedBy(const Proposal& p, const Certificate& c) const
+  {
+    Box b;
+    for (int f : p.OldFaces)
+      addFace(b, f);
+    if (p.Moved != Invalid)
+      b.add(p.MovedPos);
+    for (size_t i = 0; i < c.Affected.size(); ++i)
+    {
+      addInputFace(b, c.Affected[i]);
+      for (int r : c.Witnesses[i])
+        if (r >= 0)
+          addFace(b, r);
+    }
+    return b;
+  }
+  // Decides items 0...n-1 of a window on both lanes, each decision alone on its lane (OpScratch
+  // Inline): a lane takes the next item not taken until some decision says yes (the items taken
+  // are decided). decided[i]: 0 not taken, 1 no, 2 yes.
+  template <class F>
+  void decideWindow(int n, int* decided, const F& decide)
+  {
+    std::atomic<int> taken{ 0 }, found{ 0 };
+    Lanes->run(2, [&](int, int lane) {
+      OpScratch& x = Op[lane];
+      struct InlineScope
+      {
+        bool& Flag;
+        ~InlineScope() { Flag = false; }
+      } scope{ x.Inline };
+      x.Inline = true; // (no tasks of its own: both lanes are deciding)
+      while (found.load() == 0)
+      {
+        const int i = taken.fetch_add(1);
+        if (i >= n)
+          break;
+        const bool ok = decide(i, x);
+        decided[i] = ok ? 2 : 1;
+        if (ok)
+          found = 1;
+      }
+      return true;
+    });
+  }
+
+  // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()) or a
+  // relocation (queryRelocation(), actRelocation()).
+  struct Decision
+  {
+    int H = Invalid; // a collapse: the halfedge to collapse (its head survives)
+    int V = Invalid; // a relocation: the vertex
+    Vec3 At;         // where the survivor or the vertex goes
     Proposal P;
     Certificate Cert;
     Box Read; // with tracking: every place of the remesh the decision read
   };
-  CollapseQuery CQ[2];
-  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, CollapseQuery& q, bool track);
-  int actCollapse(CollapseQuery& q, Box* wrote);
+  static constexpr int CollapseWindow = 6; // edges or vertices taken at once, at most
+  Decision CQ[CollapseWindow];
+  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
+  int actCollapse(Decision& q, Box* wrote);
+  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
+  void actRelocation(Decision& q, Box* wrote);
   // Whether collapsePass() decides two edges at once (two lanes, no seams: a seam vertex's copies
   // are read through the link condition, which the footprint boxes do not follow).
   bool PairedCollapses = false;
-  long long PairsRun = 0, PairsKept = 0; // trace
+  long long PairsRun = 0, PairsKept = 0; // trace: windows decided, decisions after the first kept
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
@@ -922,11 +1004,11 @@ double Remesher::faceMinAngle(int f) const
   return minAngle(M.position(v[0]), M.position(v[1]), M.position(v[2]));
 }
 
-double Remesher::ringMinAngle(int v) const
+double Remesher::ringMinAngle(int v, std::vector<int>& tmp) const
 {
-  M.vertexFaces(v, TmpFaces);
+  M.vertexFaces(v, tmp);
   double m = 180;
-  for (int f : TmpFaces)
+  for (int f : tmp)
     m = std::min(m, faceMinAngle(f));
   return m;
 }
@@ -2270,13 +2352,13 @@ void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<i
     p.Tris.end());
 }
 
-void Remesher::proposeRelocation(int v, const Vec3& at, Proposal& p) const
+void Remesher::proposeRelocation(int v, const Vec3& at, Proposal& p, std::vector<int>& tmp) const
 {
   p.clear();
   p.Moved = v;
   p.MovedPos = at;
-  M.vertexFaces(v, TmpFaces);
-  p.OldFaces = TmpFaces;
+  M.vertexFaces(v, tmp);
+  p.OldFaces = tmp;
   for (int f : p.OldFaces)
   {
     auto fv = M.faceVertices(f);
@@ -2311,7 +2393,7 @@ void Remesher::proposeFlip(int e, Proposal& p) const
 // (quality: the new patch must beat it); in simplification the guard angle applies instead.
 int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 {
-  CollapseQuery& q = CQ[0];
+  Decision& q = CQ[0];
   if (!queryCollapse(h, alpha, simplifying, Op[0], q, false))
     return Invalid;
   return actCollapse(q, nullptr);
@@ -2321,7 +2403,7 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 // proposal, certificate), if one of the tried positions passes every constraint. It changes
 // nothing but x, q and the lanes' scratch, so two of them can run at once (collapsePass()). With
 // `track`, q.Read gets every place of the remesh it read (see collapsePass()).
-bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, CollapseQuery& q, bool track)
+bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track)
 {
   if (track)
   {
@@ -2329,27 +2411,7 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
     // the link condition and valences, the certificates' rings): every vertex of the faces around
     // the edge, and every neighbour of those (the corners of the faces around them)
     q.Read = Box();
-    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
-    const int seen = ++x.ScreenStampNow; // (the stamp of the ring's vertices)
-    for (int v : { M.from(h), M.to(h) })
-    {
-      M.vertexFaces(v, x.TmpFaces);
-      for (int f : x.TmpFaces)
-        for (int u : M.faceVertices(f))
-          if (x.ScreenStamp[u] != seen)
-          {
-            x.ScreenStamp[u] = seen;
-            x.Ring.push_back(u);
-          }
-    }
-    for (int u : x.Ring)
-    {
-      q.Read.add(M.position(u));
-      M.outgoing(u, x.TmpFaces);
-      for (int o : x.TmpFaces)
-        q.Read.add(M.position(M.to(o)));
-    }
-    x.Ring.clear();
+    addTwoRings(M.from(h), M.to(h), x, q.Read);
     // the faces whose queue entries protect the edge's vertices (the coarsening's quality rule)
     for (int v : { M.from(h), M.to(h) })
       if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !M.isDeletedFace(SplitCause[v]))
@@ -2461,23 +2523,11 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
 // The act of a decided collapse: makes it, commits its certificate, returns the survivor. With
 // `wrote`, that box gets every place of the remesh the collapse changes (what the decision read
 // of the survivor's faces and input faces, at the faces' old and new places).
-int Remesher::actCollapse(CollapseQuery& q, Box* wrote)
+int Remesher::actCollapse(Decision& q, Box* wrote)
 {
   const int keep = M.to(q.H);
   if (wrote)
-  {
-    *wrote = Box();
-    for (int f : q.P.OldFaces)
-      addFace(*wrote, f); // (the corners keep their places but the survivor's; its new one:)
-    wrote->add(q.At);
-    for (size_t i = 0; i < q.Cert.Affected.size(); ++i)
-    {
-      addInputFace(*wrote, q.Cert.Affected[i]);
-      for (int r : q.Cert.Witnesses[i])
-        if (r >= 0)
-          addFace(*wrote, r); // (its back-references change)
-    }
-  }
+    *wrote = changedBy(q.P, q.Cert); // (before the collapse: the old faces' corners)
   M.collapse(q.H);
   M.setPosition(keep, q.At);
   commit(q.P, q.Cert);
@@ -2531,9 +2581,26 @@ bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
 // projected onto the input, then halfway there; must raise the ring's min angle by `margin`.
 bool Remesher::relocateForQuality(int v, double margin)
 {
+  Decision& q = CQ[0];
+  if (!queryRelocation(v, margin, Op[0], q, false))
+    return false;
+  actRelocation(q, nullptr);
+  return true;
+}
+
+// The query of relocateForQuality(): true, with the relocation decided in q, if a target passes
+// every constraint. Like queryCollapse(), it changes nothing but x, q and the lanes' scratch; with
+// `track`, q.Read gets every place of the remesh it read.
+bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track)
+{
   if (M.isLocked(v) || M.isIsolated(v))
     return false;
-  M.outgoing(v, TmpOut);
+  if (track)
+  {
+    q.Read = Box();
+    addTwoRings(v, Invalid, x, q.Read);
+  }
+  M.outgoing(v, x.Ring);
   Vec3 c = Vec3::Zero();
   int n = 0;
   if (M.isBoundaryVertex(v))
@@ -2544,25 +2611,47 @@ bool Remesher::relocateForQuality(int v, double margin)
   }
   else
   {
-    for (int h : TmpOut)
+    for (int h : x.Ring)
     {
       c += M.position(M.to(h));
       ++n;
     }
   }
+  x.Ring.clear();
   if (n == 0)
     return false;
   c /= n;
-  const double oldMin = ringMinAngle(v);
-  const Vec3 x = M.position(v);
+  const double oldMin = ringMinAngle(v, x.TmpFaces);
+  const Vec3 pv = M.position(v);
   const Vec3 target = projectToInput(c, VI[v].F);
+  Proposal& p = q.P;
   for (double w : { 1.0, 0.5 })
   {
-    Vec3 t = x + w * (target - x);
-    if (tryRelocate(v, t, oldMin + margin))
-      return true;
+    // (tryRelocate()'s constraints: geometry, quality, fidelity)
+    const Vec3 t = pv + w * (target - pv);
+    if (track)
+      q.Read.add(t);
+    proposeRelocation(v, t, p, x.TmpFaces);
+    double newMin;
+    if (!checkGeometry(p, newMin) || newMin < oldMin + margin)
+      continue;
+    if (!certify(p, q.Cert, x, track ? &q.Read : nullptr))
+      continue;
+    q.V = v;
+    q.At = t;
+    return true;
   }
   return false;
+}
+
+void Remesher::actRelocation(Decision& q, Box* wrote)
+{
+  if (wrote)
+    *wrote = changedBy(q.P, q.Cert);
+  M.setPosition(q.V, q.At);
+  for (int f : q.P.OldFaces)
+    M.touchFace(f);
+  commit(q.P, q.Cert);
 }
 
 // Fidelity optimisation of one vertex (authors' least squares): sample pairs on its faces give
@@ -2871,52 +2960,65 @@ void Remesher::collapsePass(bool simplifying)
       gridRebuild();
     pushEdgesAround(keep);
   };
-  HeapEntry a, b;
-  while (next(a))
+  HeapEntry win[CollapseWindow];
+  while (next(win[0]))
   {
-    // Two edges at once (PairedCollapses): this one (a) and the next one of the queue (b) are
-    // decided together, each on its own lane, both against the mesh as it is now. a's decision is
-    // the one a pass of one edge at a time makes. b's is too when a is not made (nothing changed).
-    // When a is made, b's decision is still that of one edge at a time if b is still the next
-    // edge of the queue (no edge a pushed comes first) and a changed nothing that b's decision
-    // read: the boxes of what a wrote and of what b read do not meet. Otherwise b goes back to the
-    // queue and is decided again. Either way the pass makes the collapses, in the order, of one
-    // edge at a time, whichever lane decided what, and so the same mesh.
-    if (!PairedCollapses || !next(b))
+    // Several edges at once (PairedCollapses): the next edges of the queue, win[0...], are decided
+    // on both lanes, each decision alone on its lane, against the mesh as it is now; a lane takes
+    // the next undecided edge until a decision makes a collapse (the ones taken stay taken). Then,
+    // in the queue's order: win[0]'s decision is the one of a pass of one edge at a time, and so is
+    // every later one while no collapse was made before it. After one was made, a later decision
+    // is still that of one edge at a time if its edge is still the queue's next (no edge a made
+    // collapse pushed comes first) and the boxes of what the made collapses changed do not meet
+    // the box of what the decision read (its edge's two rings, every position it tried, the input
+    // faces and witnesses its certificates read). From the first that is not, the rest go back to
+    // the queue, to be decided again. So the pass makes the collapses, in the order, of one edge
+    // at a time, whichever lane decided what, and the same mesh.
+    int nw = 1;
+    while (PairedCollapses && nw < CollapseWindow && next(win[nw]))
+      ++nw;
+    if (stopped)
+      return;
+    if (nw == 1)
     {
-      if (stopped)
-        return;
-      const int keep = tryCollapse(2 * a.Id, alpha, simplifying);
+      const int keep = tryCollapse(2 * win[0].Id, alpha, simplifying);
       if (keep != Invalid)
         made(keep);
       continue;
     }
-    bool decided[2] = { false, false };
-    const HeapEntry pair[2] = { a, b };
+    int decided[CollapseWindow] = {}; // 0 not taken, 1 no collapse, 2 a collapse
     ++PairsRun;
-    Lanes->run(2, [&](int j, int lane) {
-      OpScratch& x = Op[lane];
-      x.Inline = true; // (no tasks of its own: both lanes are deciding)
-      decided[j] = queryCollapse(2 * pair[j].Id, alpha, simplifying, x, CQ[j], j == 1);
-      x.Inline = false;
-      return true;
+    decideWindow(nw, decided, [&](int i, OpScratch& x) {
+      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CQ[i], i > 0);
     });
-    if (decided[0])
+    bool changed = false, valid = true;
+    Box wrote;
+    for (int i = 0; i < nw; ++i)
     {
-      Box wrote;
-      made(actCollapse(CQ[0], &wrote));
-      while (!EdgeHeap.empty() && stale(EdgeHeap.top()))
-        EdgeHeap.pop(); // (what the next pop would skip)
-      const bool bNext = !stale(b) && (EdgeHeap.empty() || !(b > EdgeHeap.top()));
-      if (!bNext || wrote.meets(CQ[1].Read))
+      if (valid && decided[i] != 0 && changed)
       {
-        EdgeHeap.push(b);
+        while (!EdgeHeap.empty() && stale(EdgeHeap.top()))
+          EdgeHeap.pop(); // (what the next pop would skip)
+        valid = !stale(win[i]) && (EdgeHeap.empty() || !(win[i] > EdgeHeap.top())) &&
+          !wrote.meets(CQ[i].Read);
+      }
+      if (!valid || decided[i] == 0)
+      {
+        valid = false;
+        EdgeHeap.push(win[i]);
         continue;
       }
+      if (i > 0)
+        ++PairsKept;
+      if (decided[i] == 2)
+      {
+        Box w;
+        made(actCollapse(CQ[i], &w));
+        wrote.add(w.Lo);
+        wrote.add(w.Hi);
+        changed = true;
+      }
     }
-    ++PairsKept;
-    if (decided[1])
-      made(actCollapse(CQ[1], nullptr));
   }
 }
 
@@ -3192,14 +3294,56 @@ void Remesher::finalRelocation(Scope scope)
     order.emplace_back(ringMinAngle(v), v);
   }
   std::sort(order.begin(), order.end());
-  for (size_t i = 0; i < order.size(); ++i)
+  size_t end = 0; // (the vertices with an angle below 60 degrees)
+  while (end < order.size() && order[end].first < 60.0 - 1e-9)
+    ++end;
+  size_t report = 0;
+  for (size_t i = 0; i < end;)
   {
-    if ((i & 255) == 0 && !reportProgress(static_cast<double>(i) / order.size()))
-      return;
-    if (order[i].first >= 60.0 - 1e-9)
-      break;
-    if (relocateForQuality(order[i].second, 0.1))
-      ++S.finalRelocations;
+    if (i >= report)
+    {
+      if (!reportProgress(static_cast<double>(i) / order.size()))
+        return;
+      report = i + 256;
+    }
+    // Several vertices at once (PairedCollapses), as collapsePass() decides edges: the next
+    // vertices of the order are decided on both lanes against the mesh as it is now; then, in the
+    // order, a decision is that of one vertex at a time while no relocation was made before it, or
+    // while the boxes of what the made ones changed do not meet the box of what it read. From the
+    // first that is not, the rest are decided again.
+    const int nw = PairedCollapses ? static_cast<int>(std::min<size_t>(CollapseWindow, end - i)) : 1;
+    if (nw == 1)
+    {
+      if (relocateForQuality(order[i].second, 0.1))
+        ++S.finalRelocations;
+      ++i;
+      continue;
+    }
+    int decided[CollapseWindow] = {};
+    ++PairsRun;
+    decideWindow(nw, decided, [&](int k, OpScratch& x) {
+      return queryRelocation(order[i + k].second, 0.1, x, CQ[k], k > 0);
+    });
+    bool changed = false;
+    Box wrote;
+    int k = 0;
+    for (; k < nw && decided[k] != 0; ++k)
+    {
+      if (changed && wrote.meets(CQ[k].Read))
+        break;
+      if (k > 0)
+        ++PairsKept;
+      if (decided[k] == 2)
+      {
+        Box w;
+        actRelocation(CQ[k], &w);
+        ++S.finalRelocations;
+        wrote.add(w.Lo);
+        wrote.add(w.Hi);
+        changed = true;
+      }
+    }
+    i += k;
   }
 }
 
@@ -3335,7 +3479,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), osum(&OpScratch::CertifyCalls), osum(&OpScratch::FailScreen), osum(&OpScratch::FailVertex), osum(&OpScratch::FailR2I), osum(&OpScratch::FailI2R), M.numVertices());
-    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, collapse pairs decided %lld (second kept %lld)\n", S.iterations, osum(&OpScratch::FailCrossing), PairsRun, PairsKept);
+    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, windows of collapses or relocations %lld (later decisions kept %lld; both depend on timing)\n", S.iterations, osum(&OpScratch::FailCrossing), PairsRun, PairsKept);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
     std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
     std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));
