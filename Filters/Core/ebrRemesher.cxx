@@ -793,30 +793,101 @@ private:
     }
     return b;
   }
+  // The tasks of one certify() call of a window's decision (OpScratch::Inline), which its lane
+  // puts on the Board for the other lane to take some of. Each task writes its own results, as
+  // with TaskLanes, so who ran which does not change what the call decides.
+  struct SharedBatch
+  {
+    const void* Object = nullptr;
+    bool (*Call)(const void*, int, int) = nullptr;
+    int N = 0;
+    std::atomic<int> Next{ 0 }, Done{ 0 };
+    std::atomic<bool> Failed{ false };
+    std::exception_ptr Error; // (the first a task threw; written once, under ErrorLock)
+    std::atomic<bool> ErrorLock{ false };
+    // Takes and runs tasks until none is left; after a failure the rest are only counted.
+    void drain(int lane)
+    {
+      for (;;)
+      {
+        const int j = Next.fetch_add(1);
+        if (j >= N)
+          return;
+        if (!Failed.load())
+        {
+          try
+          {
+            if (!Call(Object, j, lane))
+              Failed = true;
+          }
+          catch (...)
+          {
+            if (!ErrorLock.exchange(true))
+              Error = std::current_exception();
+            Failed = true;
+          }
+        }
+        Done.fetch_add(1);
+      }
+    }
+  };
+  // Per lane: the batch it has open (or null), and how many other lanes are looking at it (the
+  // lane closes it, then waits for them to leave, before the batch goes out of scope).
+  std::atomic<SharedBatch*> Board[MaxThreads] = {};
+  std::atomic<int> Helping[MaxThreads] = {};
+
   // Decides items 0...n-1 of a window on both lanes, each decision alone on its lane (OpScratch
   // Inline): a lane takes the next item not taken until some decision says yes (the items taken
-  // are decided). decided[i]: 0 not taken, 1 no, 2 yes.
+  // are decided), then helps with the certificate tasks of the other lane's decision until that
+  // one is done too. decided[i]: 0 not taken, 1 no, 2 yes.
   template <class F>
   void decideWindow(int n, int* decided, const F& decide)
   {
-    std::atomic<int> taken{ 0 }, found{ 0 };
+    std::atomic<int> taken{ 0 }, found{ 0 }, deciding{ 0 };
+    const int lanes = Lanes->lanes();
     Lanes->run(2, [&](int, int lane) {
       OpScratch& x = Op[lane];
-      struct InlineScope
       {
-        bool& Flag;
-        ~InlineScope() { Flag = false; }
-      } scope{ x.Inline };
-      x.Inline = true; // (no tasks of its own: both lanes are deciding)
-      while (found.load() == 0)
+        struct InlineScope
+        {
+          bool& Flag;
+          std::atomic<int>& Count;
+          ~InlineScope()
+          {
+            Flag = false;
+            Count.fetch_sub(1);
+          }
+        } scope{ x.Inline, deciding };
+        deciding.fetch_add(1);
+        x.Inline = true; // (no task batches of its own: both lanes are deciding)
+        while (found.load() == 0)
+        {
+          const int i = taken.fetch_add(1);
+          if (i >= n)
+            break;
+          const bool ok = decide(i, x);
+          decided[i] = ok ? 2 : 1;
+          if (ok)
+            found = 1;
+        }
+      }
+      for (int spins = 0; deciding.load() > 0; ++spins)
       {
-        const int i = taken.fetch_add(1);
-        if (i >= n)
-          break;
-        const bool ok = decide(i, x);
-        decided[i] = ok ? 2 : 1;
-        if (ok)
-          found = 1;
+        bool helped = false;
+        for (int other = 0; other < lanes; ++other)
+        {
+          if (other == lane)
+            continue;
+          Helping[other].fetch_add(1);
+          if (SharedBatch* b = Board[other].load())
+          {
+            b->drain(lane);
+            helped = true;
+          }
+          Helping[other].fetch_sub(1);
+        }
+        if (!helped)
+          cpuRelax(spins);
       }
       return true;
     });
@@ -2124,6 +2195,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
       cpuRelax(spins);
     return state == 2;
   };
+  SharedBatch shared; // (an inline decision's tasks, open to the other lane: decideWindow())
   auto task = [&](int j, int lane) {
     const int k = oneLane ? j : (j == 0 ? nt - 1 : j - 1); // (k: the one-lane order)
     if (k < nr)
@@ -2139,7 +2211,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
         return false;
       const int first = (k - nr) * InputFacesPerTask;
       for (int i = first; i < std::min(na, first + InputFacesPerTask); ++i)
-        if ((!x.Inline && Lanes->failed()) || !certifyInputFace(p, c, i, lane, x))
+        if ((x.Inline ? shared.Failed.load() : Lanes->failed()) || !certifyInputFace(p, c, i, lane, x))
           return false; // (another task failed meanwhile: so does the batch)
       return true;
     }
@@ -2149,9 +2221,19 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   bool ok = true;
   if (x.Inline)
   {
-    // (a decision on a helper lane of collapsePass(): its tasks in the one-lane order, here)
-    for (int j = 0; j < nt && ok; ++j)
-      ok = task(j, lane0);
+    // A decision of a window (decideWindow()): its tasks in the one-lane order, on its lane, and
+    // on the other lane too once that one has no decision of its own left.
+    shared.N = nt;
+    shared.Object = &task;
+    shared.Call = [](const void* o, int j, int lane) { return (*static_cast<const decltype(task)*>(o))(j, lane); };
+    Board[lane0].store(&shared);
+    shared.drain(lane0);
+    Board[lane0].store(nullptr);
+    for (int spins = 0; Helping[lane0].load() > 0 || shared.Done.load() < nt; ++spins)
+      cpuRelax(spins); // (a task the other lane took)
+    if (shared.Error)
+      std::rethrow_exception(shared.Error);
+    ok = !shared.Failed.load();
   }
   else
     ok = Lanes->run(nt, task);
