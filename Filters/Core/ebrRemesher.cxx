@@ -423,6 +423,7 @@ public:
 private:
   // ---- phases
   bool setUp();
+  void indexInput();
   void simplify();
   void collapsePass(bool simplifying);
   std::vector<int> Survivors; // the coarsening's surviving vertices, for a local relocation after it
@@ -921,56 +922,12 @@ private:
 
 // ================================================================================================
 // Phase 1: the half-edge copy of the input
-bool Remesher::setUp()
+// The input's own structures (setUp()): face adjacency, vertex -> faces, prepared triangles and
+// their bounding spheres, the crossing grid's origin and extent.
+void Remesher::indexInput()
 {
-  Theta = Opt.minAngle;
-  // Certificates are made for a bound 0.1% below the user's: it absorbs floating-point rounding of
-  // the certificate arithmetic many times over, and lets an independent checker working at 1e-6 of
-  // the diagonal decide "within the bound" instead of "undecided".
-  Delta = Opt.maxError * (1.0 - CertificationMargin);
-  S.inputFaces = static_cast<int>(InT.size());
-  auto rep = M.fromTriangles(InP, InT);
-  if (!rep.ok)
-  {
-    Res.message = rep.message;
-    return false;
-  }
-  if (rep.degenerateFaces > 0)
-  {
-    Res.message = "input triangles repeat a vertex; call dropRepeatedVertexFaces() first";
-    return false;
-  }
-  {
-    // seam copies are one input vertex
-    std::vector<int> orig;
-    for (int v = 0; v < M.vertexCapacity(); ++v)
-      orig.push_back(M.originalVertex(v));
-    std::sort(orig.begin(), orig.end());
-    S.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
-  }
-  S.seamEdges = rep.seamEdges;
-  S.reorientedFaces = rep.reorientedFaces;
-  {
-    bool copies = false;
-    for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
-      copies = M.nextCopy(v) != v;
-    PairedCollapses = Lanes && Lanes->lanes() > 1 && !copies;
-  }
-  if (rep.seamEdges > 0)
-  {
-    std::ostringstream w;
-    w << "the surface is not orientable: " << rep.seamEdges
-      << " edge(s) form a seam that is kept fixed; faces touching it are improved less";
-    Res.warnings.push_back(w.str());
-  }
-  if (rep.reorientedFaces > 0)
-  {
-    std::ostringstream w;
-    w << rep.reorientedFaces << " input face(s) were re-oriented to agree with their neighbours";
-    Res.warnings.push_back(w.str());
-  }
-  // input face adjacency across edges (manifold: at most one neighbour per edge)
   const int nt = static_cast<int>(InT.size());
+  // input face adjacency across edges (manifold: at most one neighbour per edge)
   InAdj.assign(nt, { Invalid, Invalid, Invalid });
   {
     std::vector<std::array<int, 4>> uses;
@@ -1014,6 +971,7 @@ bool Remesher::setUp()
     InRadius[f] = std::sqrt(std::max({ (a - InCenter[f]).squaredNorm(),
       (b - InCenter[f]).squaredNorm(), (c - InCenter[f]).squaredNorm() }));
   }
+  if (nt > 0)
   {
     Vec3 lo = InP[InT[0][0]], hi = lo;
     for (const auto& t : InT)
@@ -1026,6 +984,65 @@ bool Remesher::setUp()
     GridO = lo;
     GridExtent = (hi - lo).maxCoeff();
   }
+}
+
+bool Remesher::setUp()
+{
+  Theta = Opt.minAngle;
+  // Certificates are made for a bound 0.1% below the user's: it absorbs floating-point rounding of
+  // the certificate arithmetic many times over, and lets an independent checker working at 1e-6 of
+  // the diagonal decide "within the bound" instead of "undecided".
+  Delta = Opt.maxError * (1.0 - CertificationMargin);
+  S.inputFaces = static_cast<int>(InT.size());
+  // The half-edge copy and the input's own structures do not depend on each other: two tasks.
+  Mesh::BuildReport rep;
+  Lanes->run(2, [&](int j, int) {
+    if (j == 0)
+      rep = M.fromTriangles(InP, InT);
+    else
+      indexInput();
+    return true;
+  });
+  if (!rep.ok)
+  {
+    Res.message = rep.message;
+    return false;
+  }
+  if (rep.degenerateFaces > 0)
+  {
+    Res.message = "input triangles repeat a vertex; call dropRepeatedVertexFaces() first";
+    return false;
+  }
+  {
+    // seam copies are one input vertex
+    std::vector<int> orig;
+    for (int v = 0; v < M.vertexCapacity(); ++v)
+      orig.push_back(M.originalVertex(v));
+    std::sort(orig.begin(), orig.end());
+    S.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
+  }
+  S.seamEdges = rep.seamEdges;
+  S.reorientedFaces = rep.reorientedFaces;
+  {
+    bool copies = false;
+    for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
+      copies = M.nextCopy(v) != v;
+    PairedCollapses = Lanes && Lanes->lanes() > 1 && !copies;
+  }
+  if (rep.seamEdges > 0)
+  {
+    std::ostringstream w;
+    w << "the surface is not orientable: " << rep.seamEdges
+      << " edge(s) form a seam that is kept fixed; faces touching it are improved less";
+    Res.warnings.push_back(w.str());
+  }
+  if (rep.reorientedFaces > 0)
+  {
+    std::ostringstream w;
+    w << rep.reorientedFaces << " input face(s) were re-oriented to agree with their neighbours";
+    Res.warnings.push_back(w.str());
+  }
+  const int nt = static_cast<int>(InT.size());
   // every mesh face is a copy of input face with the same id
   FErr.assign(M.faceCapacity(), 0.0);
   Refs.assign(M.faceCapacity(), {});
@@ -3462,21 +3479,40 @@ void Remesher::extract()
   Res.triangles.clear();
   Res.faceMinAngle.clear();
   Res.faceError.clear();
+  // remesh -> input: each face's certificate refined to tol, as tasks (each writes its own entry)
+  std::vector<int> live;
   for (int f = 0; f < M.faceCapacity(); ++f)
+    if (!M.isDeletedFace(f))
+      live.push_back(f);
+  std::vector<double> refined(live.size());
   {
-    if (M.isDeletedFace(f))
-      continue;
+    constexpr int FacesPerTask = 32;
+    const int n = static_cast<int>(live.size()), nt = (n + FacesPerTask - 1) / FacesPerTask;
+    Lanes->run(nt, [&](int j, int lane) {
+      for (int k = j * FacesPerTask; k < std::min(n, (j + 1) * FacesPerTask); ++k)
+      {
+        const int f = live[k];
+        auto fv = M.faceVertices(f);
+        // after an abort the certificates are reported as they stand (valid, less tight):
+        // refining them would cost as much as a phase on a large mesh
+        double e = FErr[f];
+        if (!Aborted)
+          e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
+            VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol, lane));
+        refined[k] = e;
+      }
+      return true;
+    });
+  }
+  for (size_t k = 0; k < live.size(); ++k)
+  {
+    const int f = live[k];
     auto fv = M.faceVertices(f);
     Res.triangles.push_back({ map[fv[0]], map[fv[1]], map[fv[2]] });
     double a = faceMinAngle(f);
     Res.faceMinAngle.push_back(a);
     omin = std::min(omin, a);
-    // after an abort the certificates are reported as they stand (valid, less tight): refining them
-    // would cost as much as a phase on a large mesh
-    double e = FErr[f];
-    if (!Aborted)
-      e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
-        VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol));
+    const double e = refined[k];
     Res.faceError.push_back(e);
     r2i = std::max(r2i, e);
     if (a < Theta - 1e-9)
