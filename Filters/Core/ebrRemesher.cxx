@@ -675,9 +675,10 @@ private:
 
   // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
   // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
-  // others serve collapsePass(), whose helper lane decides the next edge of the queue while the
-  // calling thread decides this one (Inline: the certify() tasks of such a decision run one after
-  // the other on its own lane, Lane). The counters are summed for the trace.
+  // others serve the windows of collapsePass() and finalRelocation() (decideWindow()), where each
+  // lane decides operators of its own (Inline: the certify() tasks of such a decision run on its
+  // own lane, Lane, and on the other lane once that one has nothing left to decide). The counters
+  // are summed for the trace.
   struct alignas(64) OpScratch
   {
     std::vector<int> FaceStamp; // per remesh face
@@ -905,16 +906,17 @@ private:
     Certificate Cert;
     Box Read; // with tracking: every place of the remesh the decision read
   };
-  static constexpr int CollapseWindow = 6; // edges or vertices taken at once, at most
-  Decision CQ[CollapseWindow];
+  static constexpr int Window = 6; // edges or vertices decided at once, at most
+  Decision CQ[Window];
   bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
   int actCollapse(Decision& q, Box* wrote);
   bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
   void actRelocation(Decision& q, Box* wrote);
-  // Whether collapsePass() decides two edges at once (two lanes, no seams: a seam vertex's copies
-  // are read through the link condition, which the footprint boxes do not follow).
-  bool PairedCollapses = false;
-  long long PairsRun = 0, PairsKept = 0; // trace: windows decided, decisions after the first kept
+  // Whether collapsePass() and finalRelocation() decide windows of operators on both lanes (two
+  // lanes, no seams: a seam vertex's copies are read through the link condition, which the boxes
+  // do not follow).
+  bool Windows = false;
+  long long WindowsRun = 0, LaterKept = 0; // trace: windows decided, decisions after the first kept
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
@@ -1027,7 +1029,7 @@ bool Remesher::setUp()
     bool copies = false;
     for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
       copies = M.nextCopy(v) != v;
-    PairedCollapses = Lanes && Lanes->lanes() > 1 && !copies;
+    Windows = Lanes && Lanes->lanes() > 1 && !copies;
   }
   if (rep.seamEdges > 0)
   {
@@ -2500,7 +2502,7 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 
 // The query of a collapse of h's edge: true, with the collapse decided in q (halfedge, position,
 // proposal, certificate), if one of the tried positions passes every constraint. It changes
-// nothing but x, q and the lanes' scratch, so two of them can run at once (collapsePass()). With
+// nothing but x, q and the lanes' scratch, so two of them can run at once (decideWindow()). With
 // `track`, q.Read gets every place of the remesh it read (see collapsePass()).
 bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track)
 {
@@ -3059,10 +3061,10 @@ void Remesher::collapsePass(bool simplifying)
       gridRebuild();
     pushEdgesAround(keep);
   };
-  HeapEntry win[CollapseWindow];
+  HeapEntry win[Window];
   while (next(win[0]))
   {
-    // Several edges at once (PairedCollapses): the next edges of the queue, win[0...], are decided
+    // Several edges at once (Windows): the next edges of the queue, win[0...], are decided
     // on both lanes, each decision alone on its lane, against the mesh as it is now; a lane takes
     // the next undecided edge until a decision makes a collapse (the ones taken stay taken). Then,
     // in the queue's order: win[0]'s decision is the one of a pass of one edge at a time, and so is
@@ -3074,7 +3076,7 @@ void Remesher::collapsePass(bool simplifying)
     // the queue, to be decided again. So the pass makes the collapses, in the order, of one edge
     // at a time, whichever lane decided what, and the same mesh.
     int nw = 1;
-    while (PairedCollapses && nw < CollapseWindow && next(win[nw]))
+    while (Windows && nw < Window && next(win[nw]))
       ++nw;
     if (stopped)
       return;
@@ -3085,8 +3087,8 @@ void Remesher::collapsePass(bool simplifying)
         made(keep);
       continue;
     }
-    int decided[CollapseWindow] = {}; // 0 not taken, 1 no collapse, 2 a collapse
-    ++PairsRun;
+    int decided[Window] = {}; // 0 not taken, 1 no collapse, 2 a collapse
+    ++WindowsRun;
     decideWindow(nw, decided, [&](int i, OpScratch& x) {
       return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CQ[i], i > 0);
     });
@@ -3108,7 +3110,7 @@ void Remesher::collapsePass(bool simplifying)
         continue;
       }
       if (i > 0)
-        ++PairsKept;
+        ++LaterKept;
       if (decided[i] == 2)
       {
         Box w;
@@ -3405,12 +3407,12 @@ void Remesher::finalRelocation(Scope scope)
         return;
       report = i + 256;
     }
-    // Several vertices at once (PairedCollapses), as collapsePass() decides edges: the next
+    // Several vertices at once (Windows), as collapsePass() decides edges: the next
     // vertices of the order are decided on both lanes against the mesh as it is now; then, in the
     // order, a decision is that of one vertex at a time while no relocation was made before it, or
     // while the boxes of what the made ones changed do not meet the box of what it read. From the
     // first that is not, the rest are decided again.
-    const int nw = PairedCollapses ? static_cast<int>(std::min<size_t>(CollapseWindow, end - i)) : 1;
+    const int nw = Windows ? static_cast<int>(std::min<size_t>(Window, end - i)) : 1;
     if (nw == 1)
     {
       if (relocateForQuality(order[i].second, 0.1))
@@ -3418,8 +3420,8 @@ void Remesher::finalRelocation(Scope scope)
       ++i;
       continue;
     }
-    int decided[CollapseWindow] = {};
-    ++PairsRun;
+    int decided[Window] = {};
+    ++WindowsRun;
     decideWindow(nw, decided, [&](int k, OpScratch& x) {
       return queryRelocation(order[i + k].second, 0.1, x, CQ[k], k > 0);
     });
@@ -3431,7 +3433,7 @@ void Remesher::finalRelocation(Scope scope)
       if (changed && wrote.meets(CQ[k].Read))
         break;
       if (k > 0)
-        ++PairsKept;
+        ++LaterKept;
       if (decided[k] == 2)
       {
         Box w;
@@ -3597,7 +3599,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), osum(&OpScratch::CertifyCalls), osum(&OpScratch::FailScreen), osum(&OpScratch::FailVertex), osum(&OpScratch::FailR2I), osum(&OpScratch::FailI2R), M.numVertices());
-    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, windows of collapses or relocations %lld (later decisions kept %lld; both depend on timing)\n", S.iterations, osum(&OpScratch::FailCrossing), PairsRun, PairsKept);
+    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, windows of collapses or relocations %lld (later decisions kept %lld; both depend on timing)\n", S.iterations, osum(&OpScratch::FailCrossing), WindowsRun, LaterKept);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
     std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
     std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));
