@@ -779,9 +779,8 @@ private:
   // What an operator changes, for the boxes of collapsePass() and finalRelocation(): the corners
   // of the faces it replaces (at their old places), the moved vertex's new place, the input faces
   // whose certificates it rewrites and their witnesses (whose back-references change).
-  Box changedBy(const Proposal& p, const Certificate& c) const
+  void addChanged(Box& b, const Proposal& p, const Certificate& c) const
   {
-    Box b;
     for (int f : p.OldFaces)
       addFace(b, f);
     if (p.Moved != Invalid)
@@ -793,7 +792,6 @@ private:
         if (r >= 0)
           addFace(b, r);
     }
-    return b;
   }
   // The tasks of one certify() call of a window's decision (OpScratch::Inline), which its lane
   // puts on the Board for the other lane to take some of. Each task writes its own results, as
@@ -909,8 +907,10 @@ private:
   static constexpr int Window = 6; // edges or vertices decided at once, at most
   Decision CQ[Window];
   bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
+  /// `wrote` (if given) grows by what the operator changes (addChanged()).
   int actCollapse(Decision& q, Box* wrote);
   bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
+  bool queryRelocationTo(int v, const Vec3& target, double requiredMin, OpScratch& x, Decision& q, bool track);
   void actRelocation(Decision& q, Box* wrote);
   // Whether collapsePass() and finalRelocation() decide windows of operators on both lanes (two
   // lanes, no seams: a seam vertex's copies are read through the link condition, which the boxes
@@ -2279,8 +2279,8 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
 // Input-to-remesh part of certify(), in its first input-face task: the candidates of the affected
 // input faces' certificates (CertAll), the new triangles and the unchanged faces around the patch
 // first (CertBaseSize of them), then every outside witness. It runs beside the triangle and
-// crossing tasks of the same batch: it writes FaceStamp, FaceStampNow, RingStamp, TmpFaces,
-// CertAll, CertBaseSize, VRowNow, and in c sorts Affected and sizes AffectedBound and Witnesses,
+// crossing tasks of the same batch: it writes x's FaceStamp, FaceStampNow, RingStamp, TmpFaces,
+// CertAll, CertBaseSize and VRow, and in c sorts Affected and sizes AffectedBound and Witnesses,
 // none of which those tasks read (the other input-face tasks wait for it).
 void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x)
 {
@@ -2622,20 +2622,17 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
 }
 
 // The act of a decided collapse: makes it, commits its certificate, returns the survivor. With
-// `wrote`, that box gets every place of the remesh the collapse changes (what the decision read
-// of the survivor's faces and input faces, at the faces' old and new places).
+// `wrote`, that box grows by every place of the remesh the collapse changes.
 int Remesher::actCollapse(Decision& q, Box* wrote)
 {
   const int keep = M.to(q.H);
   if (wrote)
-    *wrote = changedBy(q.P, q.Cert); // (before the collapse: the old faces' corners)
+    addChanged(*wrote, q.P, q.Cert); // (before the collapse: the old faces' corners)
   M.collapse(q.H);
   M.setPosition(keep, q.At);
   commit(q.P, q.Cert);
   return keep;
 }
-
-
 
 bool Remesher::tryFlip(int e, double margin)
 {
@@ -2663,18 +2660,28 @@ bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
 {
   if (M.isLocked(v) || M.isIsolated(v))
     return false;
-  Proposal p;
-  proposeRelocation(v, target, p);
+  Decision& q = CQ[0];
+  if (!queryRelocationTo(v, target, requiredMin, Op[0], q, false))
+    return false;
+  actRelocation(q, nullptr);
+  return true;
+}
+
+// The query of a relocation of v to `target` (geometry, quality >= requiredMin, fidelity): true,
+// with the relocation decided in q. Changes nothing but x, q and the lanes' scratch; with `track`,
+// q.Read also gets the target and what the certificate read.
+bool Remesher::queryRelocationTo(int v, const Vec3& target, double requiredMin, OpScratch& x, Decision& q, bool track)
+{
+  if (track)
+    q.Read.add(target);
+  proposeRelocation(v, target, q.P, x.TmpFaces);
   double newMin;
-  if (!checkGeometry(p, newMin) || newMin < requiredMin)
+  if (!checkGeometry(q.P, newMin) || newMin < requiredMin)
     return false;
-  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
-  if (!certify(p, c))
+  if (!certify(q.P, q.Cert, x, track ? &q.Read : nullptr))
     return false;
-  M.setPosition(v, target);
-  for (int f : p.OldFaces)
-    M.touchFace(f);
-  commit(p, c);
+  q.V = v;
+  q.At = target;
   return true;
 }
 
@@ -2725,30 +2732,16 @@ bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, 
   const double oldMin = ringMinAngle(v, x.TmpFaces);
   const Vec3 pv = M.position(v);
   const Vec3 target = projectToInput(c, VI[v].F);
-  Proposal& p = q.P;
   for (double w : { 1.0, 0.5 })
-  {
-    // (tryRelocate()'s constraints: geometry, quality, fidelity)
-    const Vec3 t = pv + w * (target - pv);
-    if (track)
-      q.Read.add(t);
-    proposeRelocation(v, t, p, x.TmpFaces);
-    double newMin;
-    if (!checkGeometry(p, newMin) || newMin < oldMin + margin)
-      continue;
-    if (!certify(p, q.Cert, x, track ? &q.Read : nullptr))
-      continue;
-    q.V = v;
-    q.At = t;
-    return true;
-  }
+    if (queryRelocationTo(v, pv + w * (target - pv), oldMin + margin, x, q, track))
+      return true;
   return false;
 }
 
 void Remesher::actRelocation(Decision& q, Box* wrote)
 {
   if (wrote)
-    *wrote = changedBy(q.P, q.Cert);
+    addChanged(*wrote, q.P, q.Cert);
   M.setPosition(q.V, q.At);
   for (int f : q.P.OldFaces)
     M.touchFace(f);
@@ -3113,10 +3106,7 @@ void Remesher::collapsePass(bool simplifying)
         ++LaterKept;
       if (decided[i] == 2)
       {
-        Box w;
-        made(actCollapse(CQ[i], &w));
-        wrote.add(w.Lo);
-        wrote.add(w.Hi);
+        made(actCollapse(CQ[i], &wrote));
         changed = true;
       }
     }
@@ -3436,11 +3426,8 @@ void Remesher::finalRelocation(Scope scope)
         ++LaterKept;
       if (decided[k] == 2)
       {
-        Box w;
-        actRelocation(CQ[k], &w);
+        actRelocation(CQ[k], &wrote);
         ++S.finalRelocations;
-        wrote.add(w.Lo);
-        wrote.add(w.Hi);
         changed = true;
       }
     }
