@@ -580,7 +580,9 @@ private:
     std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0);
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
-  Vec3 projectToInput(const Vec3& x, int hint) const;
+  /// `hint2`, `hint3`: more faces to start from (or Invalid); `found` (if given): the face the
+  /// projection landed on (Invalid if none), a good hint for a point nearby.
+  Vec3 projectToInput(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid, int* found = nullptr) const;
 
   // ---- queues
   void pushFace(int f);
@@ -1228,9 +1230,11 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
 
 // Projection for the optimisation targets: a good local answer is all they need (whatever comes of it
 // is certified afterwards), so no exact query.
-Vec3 Remesher::projectToInput(const Vec3& x, int hint) const
+Vec3 Remesher::projectToInput(const Vec3& x, int hint, int hint2, int hint3, int* found) const
 {
-  VInfo i = queryNear(x, hint, Invalid, Invalid, false);
+  VInfo i = queryNear(x, hint, hint2, hint3, false);
+  if (found)
+    *found = i.F;
   if (i.F == Invalid)
     return x;
   const auto& t = InT[i.F];
@@ -2756,29 +2760,45 @@ Vec3 Remesher::fidelityTarget(const Proposal& p) const
   const int v = p.Moved;
   Vec3 x = p.MovedPos;
   const int hint = VI[v].F;
+  // The input face each sample's projection landed on: the second iteration's samples are near the
+  // first's, so their descents start there. In the first, a sample on a triangle also starts from
+  // the triangle's other corners' faces (the moved vertex may have come from far: a collapse).
+  constexpr int MaxHints = 64;
+  int hints[MaxHints];
   for (int it = 0; it < 2; ++it)
   {
     Vec3 num = Vec3::Zero();
     double den = 0;
-    auto sample = [&](const Vec3& s, double w) {
-      Vec3 y = projectToInput(s, hint);
+    int k = 0; // (the sample's index)
+    auto sample = [&](const Vec3& s, double w, int h2, int h3) {
+      int found = Invalid;
+      const bool again = it > 0 && k < MaxHints && hints[k] != Invalid;
+      Vec3 y = again ? projectToInput(s, hints[k], Invalid, Invalid, &found)
+                     : projectToInput(s, hint, h2, h3, &found);
+      if (it == 0 && k < MaxHints)
+        hints[k] = found;
+      ++k;
       num += w * (y - s);
       den += w * w;
     };
-    sample(x, 1.0);
+    sample(x, 1.0, Invalid, Invalid);
     for (const auto& t : p.Tris)
     {
       Vec3 o = Vec3::Zero();
-      int own = 0;
-      for (int k = 0; k < 3; ++k)
-        if (t.V[k] != v)
-          o += pos(p, t.V[k]);
+      int own = 0, other[2] = { Invalid, Invalid }, no = 0;
+      for (int j = 0; j < 3; ++j)
+        if (t.V[j] != v)
+        {
+          o += pos(p, t.V[j]);
+          if (no < 2)
+            other[no++] = VI[t.V[j]].F;
+        }
         else
           ++own;
       if (own != 1)
         continue;
-      sample((x + o) / 3.0, 1.0 / 3.0);
-      sample((4.0 * x + o) / 6.0, 2.0 / 3.0);
+      sample((x + o) / 3.0, 1.0 / 3.0, other[0], other[1]);
+      sample((4.0 * x + o) / 6.0, 2.0 / 3.0, other[0], other[1]);
     }
     if (den <= 0)
       return p.MovedPos;
