@@ -486,7 +486,6 @@ private:
   bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
   std::unique_ptr<TaskLanes> Lanes;
-  Certificate Cert; // the operators' certificate (one at a time: no operator runs inside another)
   void addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x);
   void commit(const Proposal& p, Certificate& c);
   void proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
@@ -677,7 +676,7 @@ private:
 
   // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
   // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
-  // others serve the windows of collapsePass() and finalRelocation() (decideWindow()), where each
+  // others serve the batches of collapsePass() and finalRelocation() (decideBatch()), where each
   // lane decides operators of its own (Inline: the certify() tasks of such a decision run on its
   // own lane, Lane, and on the other lane once that one has nothing left to decide). The counters
   // are summed for the trace.
@@ -778,6 +777,17 @@ private:
     }
     x.Ring.clear();
   }
+  // Adds v0, v1 and their neighbours (a box inside that of addTwoRings()).
+  void addOneRings(int v0, int v1, std::vector<int>& tmp, Box& b) const
+  {
+    for (int v : { v0, v1 })
+    {
+      b.add(M.position(v));
+      M.outgoing(v, tmp);
+      for (int o : tmp)
+        b.add(M.position(M.to(o)));
+    }
+  }
   // What an operator changes, for the boxes of collapsePass() and finalRelocation(): the corners
   // of the faces it replaces (at their old places), the moved vertex's new place, the input faces
   // whose certificates it rewrites and their witnesses (whose back-references change).
@@ -795,7 +805,7 @@ private:
           addFace(b, r);
     }
   }
-  // The tasks of one certify() call of a window's decision (OpScratch::Inline), which its lane
+  // The tasks of one certify() call of a batch's decision (OpScratch::Inline), which its lane
   // puts on the Board for the other lane to take some of. Each task writes its own results, as
   // with TaskLanes, so who ran which does not change what the call decides.
   struct SharedBatch
@@ -838,14 +848,15 @@ private:
   std::atomic<SharedBatch*> Board[MaxThreads] = {};
   std::atomic<int> Helping[MaxThreads] = {};
 
-  // Decides items 0...n-1 of a window on both lanes, each decision alone on its lane (OpScratch
-  // Inline): a lane takes the next item not taken until some decision says yes (the items taken
-  // are decided), then helps with the certificate tasks of the other lane's decision until that
-  // one is done too. decided[i]: 0 not taken, 1 no, 2 yes.
+  // Decides items 0...n-1 of a batch on every lane, each decision alone on its lane (OpScratch
+  // Inline): a lane takes the next item not taken until none is left, then helps with the
+  // certificate tasks of the other lanes' decisions until those are done too. decided[i]: 1 no,
+  // 2 yes. (Which lane decides what changes nothing: a decision reads the mesh, which no decision
+  // writes, and writes its own Decision and its lane's scratch.)
   template <class F>
-  void decideWindow(int n, int* decided, const F& decide)
+  void decideBatch(int n, int* decided, const F& decide)
   {
-    std::atomic<int> taken{ 0 }, found{ 0 }, deciding{ 0 };
+    std::atomic<int> taken{ 0 }, deciding{ 0 };
     const int lanes = Lanes->lanes();
     Lanes->run(2, [&](int, int lane) {
       OpScratch& x = Op[lane];
@@ -862,16 +873,8 @@ private:
         } scope{ x.Inline, deciding };
         deciding.fetch_add(1);
         x.Inline = true; // (no task batches of its own: both lanes are deciding)
-        while (found.load() == 0)
-        {
-          const int i = taken.fetch_add(1);
-          if (i >= n)
-            break;
-          const bool ok = decide(i, x);
-          decided[i] = ok ? 2 : 1;
-          if (ok)
-            found = 1;
-        }
+        for (int i; (i = taken.fetch_add(1)) < n;)
+          decided[i] = decide(i, x) ? 2 : 1;
       }
       for (int spins = 0; deciding.load() > 0; ++spins)
       {
@@ -895,30 +898,63 @@ private:
     });
   }
 
+  // Decides items 0...n-1 of a batch: with several lanes and items by decideBatch(), else in
+  // order on this thread.
+  template <class F>
+  void decideAll(int n, int* decided, const F& decide)
+  {
+    if (n > 1 && Lanes->lanes() > 1)
+      decideBatch(n, decided, decide);
+    else
+      for (int i = 0; i < n; ++i)
+        decided[i] = decide(i, Op[0]) ? 2 : 1;
+  }
+
   // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()) or a
   // relocation (queryRelocation(), actRelocation()).
   struct Decision
   {
     int H = Invalid; // a collapse: the halfedge to collapse (its head survives)
     int V = Invalid; // a relocation: the vertex
+    int E = Invalid; // a flip: the edge
     Vec3 At;         // where the survivor or the vertex goes
     Proposal P;
     Certificate Cert;
     Box Read; // with tracking: every place of the remesh the decision read
   };
-  static constexpr int Window = 6; // edges or vertices decided at once, at most
-  Decision CQ[Window];
-  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
+  Decision CQ; // (tryCollapse(), tryRelocate(), relocateForQuality(): one at a time)
+  // The batches of collapsePass() and finalRelocation(): at most Batch edges or vertices decided
+  // at once, chosen among the next Lookahead * Batch; their decisions; the boxes of what each
+  // operator made in a batch changed; the entries set aside (collapsePass()).
+  static constexpr int Batch = 16, Lookahead = 3;
+  Decision CB[Batch];
+  std::vector<Box> Wrote;
+  HeapEntry Aside[Lookahead * Batch];
+  // Whether the decision CB[i] is still the one it would be now: no box of what the batch's
+  // operators made so far meets the box of what it read.
+  bool stillHolds(int i) const
+  {
+    for (const Box& w : Wrote)
+      if (w.meets(CB[i].Read))
+        return false;
+    return true;
+  }
+  // Whether collapsePass() and finalRelocation() decide batches (on one lane too: the batches
+  // make the result, so every lane count has them). Not with seams: a seam vertex's copies are
+  // read through the link condition, which the boxes do not follow.
+  bool Batches = false;
+  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track, bool seeded = false);
   /// `wrote` (if given) grows by what the operator changes (addChanged()).
   int actCollapse(Decision& q, Box* wrote);
-  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
+  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track, bool seeded = false);
   bool queryRelocationTo(int v, const Vec3& target, double requiredMin, OpScratch& x, Decision& q, bool track);
   void actRelocation(Decision& q, Box* wrote);
-  // Whether collapsePass() and finalRelocation() decide windows of operators on both lanes (two
-  // lanes, no seams: a seam vertex's copies are read through the link condition, which the boxes
-  // do not follow).
-  bool Windows = false;
-  long long WindowsRun = 0, LaterKept = 0; // trace: windows decided, decisions after the first kept
+  bool queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track);
+  void actFlip(Decision& q, Box* wrote);
+  // While set, every commit() (and every split) grows this box by what it changes (anglePass():
+  // the operators of a batch's face that found no operator of its own, which run one at a time).
+  Box* Recording = nullptr;
+  long long BatchesRun = 0, LaterKept = 0; // trace: batches decided, decisions after the first kept
 
   // scratch
   mutable std::vector<int> TmpFaces, TmpOut;
@@ -1031,7 +1067,7 @@ bool Remesher::setUp()
     bool copies = false;
     for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
       copies = M.nextCopy(v) != v;
-    Windows = Lanes && Lanes->lanes() > 1 && !copies;
+    Batches = !copies;
   }
   if (rep.seamEdges > 0)
   {
@@ -2218,7 +2254,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
       cpuRelax(spins);
     return state == 2;
   };
-  SharedBatch shared; // (an inline decision's tasks, open to the other lane: decideWindow())
+  SharedBatch shared; // (an inline decision's tasks, open to the other lane: decideBatch())
   auto task = [&](int j, int lane) {
     const int k = oneLane ? j : (j == 0 ? nt - 1 : j - 1); // (k: the one-lane order)
     if (k < nr)
@@ -2244,7 +2280,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   bool ok = true;
   if (x.Inline)
   {
-    // A decision of a window (decideWindow()): its tasks in the one-lane order, on its lane, and
+    // A decision of a batch (decideBatch()): its tasks in the one-lane order, on its lane, and
     // on the other lane too once that one has no decision of its own left.
     shared.N = nt;
     shared.Object = &task;
@@ -2374,6 +2410,8 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
 
 void Remesher::commit(const Proposal& p, Certificate& c)
 {
+  if (Recording)
+    addChanged(*Recording, p, c); // (before: the old faces' corners at their old places)
   const int nf = M.faceCapacity();
   if (static_cast<int>(FErr.size()) < nf)
   {
@@ -2498,7 +2536,7 @@ void Remesher::proposeFlip(int e, Proposal& p) const
 // (quality: the new patch must beat it); in simplification the guard angle applies instead.
 int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 {
-  Decision& q = CQ[0];
+  Decision& q = CQ;
   if (!queryCollapse(h, alpha, simplifying, Op[0], q, false))
     return Invalid;
   return actCollapse(q, nullptr);
@@ -2506,17 +2544,21 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 
 // The query of a collapse of h's edge: true, with the collapse decided in q (halfedge, position,
 // proposal, certificate), if one of the tried positions passes every constraint. It changes
-// nothing but x, q and the lanes' scratch, so two of them can run at once (decideWindow()). With
+// nothing but x, q and the lanes' scratch, so several can run at once (decideBatch()). With
 // `track`, q.Read gets every place of the remesh it read (see collapsePass()).
-bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track)
+bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track, bool seeded)
 {
   if (track)
   {
     // the faces around the edge's vertices and around their neighbours (the proposals' faces,
     // the link condition and valences, the certificates' rings): every vertex of the faces around
-    // the edge, and every neighbour of those (the corners of the faces around them)
-    q.Read = Box();
-    addTwoRings(M.from(h), M.to(h), x, q.Read);
+    // the edge, and every neighbour of those (the corners of the faces around them); `seeded`:
+    // q.Read holds them already
+    if (!seeded)
+    {
+      q.Read = Box();
+      addTwoRings(M.from(h), M.to(h), x, q.Read);
+    }
     // the faces whose queue entries protect the edge's vertices (the coarsening's quality rule)
     for (int v : { M.from(h), M.to(h) })
       if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !M.isDeletedFace(SplitCause[v]))
@@ -2640,31 +2682,49 @@ int Remesher::actCollapse(Decision& q, Box* wrote)
 
 bool Remesher::tryFlip(int e, double margin)
 {
-  if (!Opt.allowFlips || !M.isFlipOk(e))
+  Decision& q = CQ;
+  if (!queryFlip(e, margin, Op[0], q, false))
     return false;
-  // (seam edges are boundary edges of the cut mesh: isFlipOk refuses them)
-  Proposal p;
-  proposeFlip(e, p);
-  double newMin;
-  if (!checkGeometry(p, newMin))
-    return false;
-  if (!(newMin > oldMinAngle(p) + margin))
-    return false;
-  Certificate& c = Cert; // (kept between calls: its vectors keep their storage)
-  if (!certify(p, c))
-    return false;
-  M.flip(e);
-  commit(p, c);
-  ++S.flips;
+  actFlip(q, nullptr);
   return true;
 }
 
-// Vertex relocation to `target` (trigger: geometry, fidelity, quality >= requiredMin).
+// The query of a flip of edge e: true, with the flip decided in q, if it raises the smallest angle
+// of its two faces by more than `margin` and passes every constraint. Like queryCollapse(), it
+// changes nothing but x, q and the lanes' scratch; with `track`, q.Read grows by what it read
+// beyond the two faces' corners and the far corners' rings (isFlipOk()), which the caller's box
+// holds.
+bool Remesher::queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track)
+{
+  if (!Opt.allowFlips || !M.isFlipOk(e))
+    return false;
+  // (seam edges are boundary edges of the cut mesh: isFlipOk refuses them)
+  proposeFlip(e, q.P);
+  double newMin;
+  if (!checkGeometry(q.P, newMin))
+    return false;
+  if (!(newMin > oldMinAngle(q.P) + margin))
+    return false;
+  if (!certify(q.P, q.Cert, x, track ? &q.Read : nullptr))
+    return false;
+  q.E = e;
+  return true;
+}
+
+void Remesher::actFlip(Decision& q, Box* wrote)
+{
+  if (wrote)
+    addChanged(*wrote, q.P, q.Cert);
+  M.flip(q.E);
+  commit(q.P, q.Cert);
+  ++S.flips;
+}
+
 bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
 {
   if (M.isLocked(v) || M.isIsolated(v))
     return false;
-  Decision& q = CQ[0];
+  Decision& q = CQ;
   if (!queryRelocationTo(v, target, requiredMin, Op[0], q, false))
     return false;
   actRelocation(q, nullptr);
@@ -2693,7 +2753,7 @@ bool Remesher::queryRelocationTo(int v, const Vec3& target, double requiredMin, 
 // projected onto the input, then halfway there; must raise the ring's min angle by `margin`.
 bool Remesher::relocateForQuality(int v, double margin)
 {
-  Decision& q = CQ[0];
+  Decision& q = CQ;
   if (!queryRelocation(v, margin, Op[0], q, false))
     return false;
   actRelocation(q, nullptr);
@@ -2703,11 +2763,11 @@ bool Remesher::relocateForQuality(int v, double margin)
 // The query of relocateForQuality(): true, with the relocation decided in q, if a target passes
 // every constraint. Like queryCollapse(), it changes nothing but x, q and the lanes' scratch; with
 // `track`, q.Read gets every place of the remesh it read.
-bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track)
+bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track, bool seeded)
 {
   if (M.isLocked(v) || M.isIsolated(v))
     return false;
-  if (track)
+  if (track && !seeded) // (seeded: q.Read holds v's two rings already)
   {
     q.Read = Box();
     addTwoRings(v, Invalid, x, q.Read);
@@ -2902,6 +2962,22 @@ bool Remesher::splitLongestSide(int f, double alpha)
   // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.
   if (fh != Invalid && fo != Invalid && M.to(M.next(2 * e)) == M.to(M.next(2 * e + 1)))
     return false;
+  if (Recording)
+  {
+    // what the split changes: the two faces (their corners' rings), the input faces that name them
+    // as witnesses (which get the halves too) and those witnesses
+    for (int parent : { fh, fo })
+      if (parent != Invalid)
+      {
+        addFace(*Recording, parent);
+        for (int t : Refs[parent])
+        {
+          addInputFace(*Recording, t);
+          for (int w : InWit[t])
+            addFace(*Recording, w);
+        }
+      }
+  }
   const VInfo vi = queryNear(mid, VI[a].F, VI[b].F);
   const int v = M.split(e, mid);
   VI.resize(M.vertexCapacity());
@@ -3074,23 +3150,58 @@ void Remesher::collapsePass(bool simplifying)
       gridRebuild();
     pushEdgesAround(keep);
   };
-  HeapEntry win[Window];
+  // Batches: the next edges of the queue, win[0...nw), are decided against the mesh as it is now
+  // (on both lanes, each decision alone on its lane). Then, in that order, a decision is kept if
+  // its edge is not stale and the box of what it read (its edge's two rings, every position it
+  // tried, the input faces and witnesses its certificates read) meets none of the boxes of what
+  // the collapses made before it in the batch changed: then it is the decision that edge would
+  // get after those collapses. A decision not kept puts its entry back into the queue, to be
+  // decided again in a later batch. So the pass makes, in order, the collapses of one edge at a
+  // time over the batches' order of edges (the queue's order but for the edges a batch's
+  // collapses push, which wait for the next batch), and its result does not depend on the
+  // number of lanes or on which lane decided what. Termination as above: only a batch that makes
+  // a collapse puts entries back (a batch without one keeps every decision: nothing was changed).
+  HeapEntry win[Batch];
   while (next(win[0]))
   {
-    // Several edges at once (Windows): the next edges of the queue, win[0...], are decided
-    // on both lanes, each decision alone on its lane, against the mesh as it is now; a lane takes
-    // the next undecided edge until a decision makes a collapse (the ones taken stay taken). Then,
-    // in the queue's order: win[0]'s decision is the one of a pass of one edge at a time, and so is
-    // every later one while no collapse was made before it. After one was made, a later decision
-    // is still that of one edge at a time if its edge is still the queue's next (no edge a made
-    // collapse pushed comes first) and the boxes of what the made collapses changed do not meet
-    // the box of what the decision read (its edge's two rings, every position it tried, the input
-    // faces and witnesses its certificates read). From the first that is not, the rest go back to
-    // the queue, to be decided again. So the pass makes the collapses, in the order, of one edge
-    // at a time, whichever lane decided what, and the same mesh.
     int nw = 1;
-    while (Windows && nw < Window && next(win[nw]))
-      ++nw;
+    if (Batches)
+    {
+      // (each edge's footprint, the box of its two rings, which its decision's box starts from)
+      Box* foot[Batch];
+      for (int k = 0; k < Batch; ++k)
+        foot[k] = &CB[k].Read;
+      *foot[0] = Box();
+      addTwoRings(M.from(2 * win[0].Id), M.to(2 * win[0].Id), Op[0], *foot[0]);
+      int na = 0, looked = 1;
+      HeapEntry en;
+      while (nw < Batch && looked < Lookahead * Batch && next(en))
+      {
+        ++looked;
+        // (first the box of the edge's one rings, inside that of its two rings: where it meets a
+        // footprint already, so does the footprint)
+        Box b;
+        addOneRings(M.from(2 * en.Id), M.to(2 * en.Id), TmpOut, b);
+        bool apart = true;
+        for (int k = 0; k < nw && apart; ++k)
+          apart = !foot[k]->meets(b);
+        if (apart)
+        {
+          addTwoRings(M.from(2 * en.Id), M.to(2 * en.Id), Op[0], b);
+          for (int k = 0; k < nw && apart; ++k)
+            apart = !foot[k]->meets(b);
+        }
+        if (apart)
+        {
+          win[nw] = en;
+          *foot[nw++] = b;
+        }
+        else
+          Aside[na++] = en;
+      }
+      for (int k = 0; k < na; ++k)
+        EdgeHeap.push(Aside[k]);
+    }
     if (stopped)
       return;
     if (nw == 1)
@@ -3100,25 +3211,19 @@ void Remesher::collapsePass(bool simplifying)
         made(keep);
       continue;
     }
-    int decided[Window] = {}; // 0 not taken, 1 no collapse, 2 a collapse
-    ++WindowsRun;
-    decideWindow(nw, decided, [&](int i, OpScratch& x) {
-      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CQ[i], i > 0);
-    });
-    bool changed = false, valid = true;
-    Box wrote;
+    int decided[Batch] = {}; // 1 no collapse, 2 a collapse
+    ++BatchesRun;
+    auto decide = [&](int i, OpScratch& x) {
+      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CB[i], i > 0, true);
+    };
+    decideAll(nw, decided, decide);
+    Wrote.clear();
     for (int i = 0; i < nw; ++i)
     {
-      if (valid && decided[i] != 0 && changed)
+      if (stale(win[i]))
+        continue; // (an earlier collapse of the batch removed the edge or pushed it anew)
+      if (!stillHolds(i))
       {
-        while (!EdgeHeap.empty() && stale(EdgeHeap.top()))
-          EdgeHeap.pop(); // (what the next pop would skip)
-        valid = !stale(win[i]) && (EdgeHeap.empty() || !(win[i] > EdgeHeap.top())) &&
-          !wrote.meets(CQ[i].Read);
-      }
-      if (!valid || decided[i] == 0)
-      {
-        valid = false;
         EdgeHeap.push(win[i]);
         continue;
       }
@@ -3126,8 +3231,8 @@ void Remesher::collapsePass(bool simplifying)
         ++LaterKept;
       if (decided[i] == 2)
       {
-        made(actCollapse(CQ[i], &wrote));
-        changed = true;
+        Wrote.emplace_back();
+        made(actCollapse(CB[i], &Wrote.back()));
       }
     }
   }
@@ -3159,179 +3264,255 @@ void Remesher::anglePass()
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
   std::vector<int> before;
-  while (!FaceHeap.empty())
+  // A face taken from the queue: its entry, smallest angle, shortest edge (the halfedge opposite
+  // the smallest angle) and what its decision found (Kind: 0 nothing, 1 a collapse of H, 2 a flip
+  // of the edge of halfedge H, 3 a relocation of V).
+  struct Job
   {
-    HeapEntry en = FaceHeap.top();
-    FaceHeap.pop();
-    const int f = en.Id;
-    if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
-      continue;
-    Queued[f] = -1;
-    // A face that operators have already treated MaxTreatments times without getting it above theta
-    // is left as it is: other operators keep undoing the improvement (a cycle of relocation, split and
-    // collapse around it, seen on the bunny at 40 degrees). This bounds the work per face id.
-    if (static_cast<int>(Treated.size()) <= f)
-      Treated.resize(M.faceCapacity(), 0);
-    if (Treated[f] >= MaxTreatments)
+    HeapEntry En;
+    double Alpha;
+    int H, Kind, FlipH, V;
+  };
+  Job jobs[Batch];
+  // The cheap operators of a face, in order (the decision of job i, in CB[i]): a collapse of the
+  // shortest edge, a flip of one of the two others (longest first), a relocation of a vertex of the
+  // short edge, then of the apex of the small angle.
+  auto decide = [&](int i, OpScratch& x) {
+    Job& j = jobs[i];
+    Decision& q = CB[i];
+    const bool track = i > 0;
+    j.Kind = 0;
+    if (queryCollapse(j.H, j.Alpha, false, x, q, track, true))
     {
-      S.hitTreatmentCap = true;
-      continue;
+      j.Kind = 1;
+      return true;
     }
-    if (++S.iterations > MaxOps)
+    if (Opt.allowFlips)
     {
-      S.hitOperationCap = true;
-      break;
-    }
-    if ((S.iterations & 63) == 0 &&
-      !reportProgress(1.0 - std::min(1.0, static_cast<double>(FaceHeap.size()) / initial)))
-      return;
-    const double alpha = faceMinAngle(f);
-    if (alpha >= Theta)
-      continue;
-    // the halfedge opposite the smallest angle is the face's shortest edge
-    auto hs = M.faceHalfedges(f);
-    int hmin = hs[0];
-    double lmin = Inf;
-    for (int h : hs)
-    {
-      double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
-      if (l < lmin)
-      {
-        lmin = l;
-        hmin = h;
-      }
-    }
-    // remember the neighbourhood to re-queue what changes
-    const auto fv = M.faceVertices(f);
-    bool done = false, splitDone = false;
-    int touched[3] = { Invalid, Invalid, Invalid };
-    if (const int keep = tryCollapse(hmin, alpha, false); keep != Invalid)
-    {
-      ++S.collapses;
-      touched[0] = keep;
-      done = true;
-    }
-    if (!done && Opt.allowFlips)
-    {
-      // the face's two other edges, longest first
       int others[2], n = 0;
-      for (int h : hs)
-        if (h != hmin)
+      for (int h : M.faceHalfedges(M.face(j.H)))
+        if (h != j.H)
           others[n++] = h;
-      double l0 = (M.position(M.to(others[0])) - M.position(M.from(others[0]))).squaredNorm();
-      double l1 = (M.position(M.to(others[1])) - M.position(M.from(others[1]))).squaredNorm();
+      const double l0 = (M.position(M.to(others[0])) - M.position(M.from(others[0]))).squaredNorm();
+      const double l1 = (M.position(M.to(others[1])) - M.position(M.from(others[1]))).squaredNorm();
       if (l1 > l0)
         std::swap(others[0], others[1]);
       for (int h : others)
-      {
-        const int a = M.from(h), b = M.to(h);
-        if (tryFlip(Mesh::edge(h), 1e-3))
+        if (queryFlip(Mesh::edge(h), 1e-3, x, q, track))
         {
-          touched[0] = a;
-          touched[1] = b;
-          done = true;
-          break;
+          j.Kind = 2;
+          j.FlipH = h;
+          return true;
         }
+    }
+    for (int v : { M.from(j.H), M.to(j.H), M.to(M.next(j.H)) })
+      if (queryRelocation(v, 0.1, x, q, track, true))
+      {
+        j.Kind = 3;
+        j.V = v;
+        return true;
       }
-    }
-    if (!done)
+    return false;
+  };
+  // Batches (Batches; else one face at a time): from the queue, the next faces below theta whose
+  // footprints (the boxes of their corners' two rings) are apart, at most Batch of them among
+  // Lookahead * Batch, are decided against the mesh as it is now (on every lane). Then, in the
+  // queue's order, a face is treated if nothing made before it in the batch changed what its
+  // decision read (the boxes, as in collapsePass()): its decided operator is made; where none was
+  // found, the boundary-corner test and the split run then, one at a time against the mesh as it
+  // is, recording what they change. A face whose decision is not kept goes back to the queue. The
+  // first face of a batch is always treated, so every batch is at least one iteration of the pass.
+  // Termination: every treatment is an iteration, capped by MaxOps (see above for why the pass
+  // ends before that).
+  while (!FaceHeap.empty())
+  {
+    int nw = 0, na = 0, looked = 0;
+    const int most = Batches ? Batch : 1;
+    while (nw < most && looked < Lookahead * most && !FaceHeap.empty())
     {
-      // vertices of the short edge first, then the apex of the small angle
-      int order[3] = { M.from(hmin), M.to(hmin), M.to(M.next(hmin)) };
-      for (int v : order)
-        if (relocateForQuality(v, 0.1))
-        {
-          ++S.relocations;
-          touched[0] = v;
-          done = true;
-          break;
-        }
-    }
-    // A boundary corner whose faces together span less than theta (a sharp corner of the input's
-    // boundary, which the bound keeps in place): no face there can reach theta, and splits would
-    // only add faces with smaller angles at it (seen on single input triangles with a needle corner,
-    // split up to the vertex cap). Collapses and relocations above may still move it.
-    if (!done)
-    {
-      const int apex = M.to(M.next(hmin));
-      if (M.isBoundaryVertex(apex) && M.nextCopy(apex) == apex) // (not a seam: only one side here)
+      const HeapEntry en = FaceHeap.top();
+      FaceHeap.pop();
+      const int f = en.Id;
+      if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
+        continue;
+      ++looked;
+      // A face that operators have already treated MaxTreatments times without getting it above
+      // theta is left as it is: other operators keep undoing the improvement (a cycle of
+      // relocation, split and collapse around it, seen on the bunny at 40 degrees). This bounds the
+      // work per face id.
+      if (static_cast<int>(Treated.size()) <= f)
+        Treated.resize(M.faceCapacity(), 0);
+      const double alpha = faceMinAngle(f);
+      if (Treated[f] >= MaxTreatments || alpha >= Theta)
       {
-        M.vertexFaces(apex, before);
-        double total = 0;
-        for (int g : before)
+        S.hitTreatmentCap = S.hitTreatmentCap || Treated[f] >= MaxTreatments;
+        Queued[f] = -1;
+        continue;
+      }
+      const auto fv = M.faceVertices(f);
+      Box b;
+      if (Batches)
+      {
+        addTwoRings(fv[0], fv[1], Op[0], b);
+        addTwoRings(fv[2], Invalid, Op[0], b);
+        bool apart = true;
+        for (int k = 0; k < nw && apart; ++k)
+          apart = !CB[k].Read.meets(b);
+        if (!apart)
         {
-          const auto gv = M.faceVertices(g);
-          const int k = gv[0] == apex ? 0 : gv[1] == apex ? 1 : 2;
-          total += angleAt(M.position(gv[k]), M.position(gv[(k + 1) % 3]), M.position(gv[(k + 2) % 3]));
-        }
-        if (total < Theta)
-        {
-          ++S.failedFaces;
+          Aside[na++] = en;
           continue;
         }
       }
-    }
-    if (!done)
-    {
-      const int vcap = M.vertexCapacity();
-      if (splitLongestSide(f, alpha))
+      // the halfedge opposite the smallest angle is the face's shortest edge
+      int hmin = Invalid;
+      double lmin = Inf;
+      for (int h : M.faceHalfedges(f))
       {
-        done = true;
-        splitDone = true;
-        // the new vertex (if any) is the last one; flips may have happened around it
-        if (M.vertexCapacity() > vcap)
-          touched[0] = M.vertexCapacity() - 1;
-        else
+        const double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
+        if (l < lmin)
         {
-          touched[0] = fv[0];
-          touched[1] = fv[1];
-          touched[2] = fv[2];
+          lmin = l;
+          hmin = h;
         }
       }
+      CB[nw].Read = b;
+      jobs[nw++] = { en, alpha, hmin, 0, Invalid, Invalid };
     }
-    if (Trace > 1)
-      std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f, alpha,
-        done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
-    if (!done)
-    {
-      ++S.failedFaces;
+    for (int k = 0; k < na; ++k)
+      FaceHeap.push(Aside[k]);
+    if (nw == 0)
       continue;
-    }
-    // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
-    if (!splitDone)
+    int decided[Batch] = {};
+    if (nw > 1)
+      ++BatchesRun;
+    decideAll(nw, decided, decide);
+    Wrote.clear();
+    for (int i = 0; i < nw; ++i)
     {
-      if (static_cast<int>(Treated.size()) <= f)
-        Treated.resize(M.faceCapacity(), 0);
-      ++Treated[f];
-    }
-    // re-queue: faces around every touched vertex and their neighbours, and f itself
-    for (int v : touched)
-    {
-      if (v == Invalid || M.isDeletedVertex(v))
-        continue;
-      M.outgoing(v, TmpOut);
-      std::vector<int> ring;
-      for (int h : TmpOut)
-        ring.push_back(M.to(h));
-      ring.push_back(v);
-      for (int u : ring)
+      Job& j = jobs[i];
+      const int f = j.En.Id;
+      if (M.isDeletedFace(f) || j.En.Stamp != M.faceVersion(f) || !stillHolds(i))
       {
-        M.vertexFaces(u, before);
-        for (int g : before)
-          pushFace(g);
+        // decided again later, if it is still below theta (queued anew, unless an earlier
+        // treatment of the batch queued it already)
+        if (Queued[f] == j.En.Stamp)
+          Queued[f] = -1;
+        pushFace(f);
+        continue;
       }
+      Queued[f] = -1;
+      if (i > 0)
+        ++LaterKept;
+      if (++S.iterations > MaxOps)
+      {
+        S.hitOperationCap = true;
+        return;
+      }
+      if ((S.iterations & 63) == 0 &&
+        !reportProgress(1.0 - std::min(1.0, static_cast<double>(FaceHeap.size()) / initial)))
+        return;
+      Wrote.emplace_back();
+      Box& wrote = Wrote.back();
+      const auto fv = M.faceVertices(f);
+      bool done = true, splitDone = false;
+      int touched[3] = { Invalid, Invalid, Invalid };
+      if (j.Kind == 1)
+      {
+        touched[0] = actCollapse(CB[i], &wrote);
+        ++S.collapses;
+      }
+      else if (j.Kind == 2)
+      {
+        touched[0] = M.from(j.FlipH);
+        touched[1] = M.to(j.FlipH);
+        actFlip(CB[i], &wrote);
+      }
+      else if (j.Kind == 3)
+      {
+        actRelocation(CB[i], &wrote);
+        ++S.relocations;
+        touched[0] = j.V;
+      }
+      else
+      {
+        // A boundary corner whose faces together span less than theta (a sharp corner of the
+        // input's boundary, which the bound keeps in place): no face there can reach theta, and
+        // splits would only add faces with smaller angles at it (seen on single input triangles
+        // with a needle corner, split up to the vertex cap). Collapses and relocations above may
+        // still move it.
+        const int apex = M.to(M.next(j.H));
+        if (M.isBoundaryVertex(apex) && M.nextCopy(apex) == apex) // (not a seam: only one side here)
+        {
+          M.vertexFaces(apex, before);
+          double total = 0;
+          for (int g : before)
+          {
+            const auto gv = M.faceVertices(g);
+            const int k = gv[0] == apex ? 0 : gv[1] == apex ? 1 : 2;
+            total += angleAt(M.position(gv[k]), M.position(gv[(k + 1) % 3]), M.position(gv[(k + 2) % 3]));
+          }
+          if (total < Theta)
+          {
+            ++S.failedFaces;
+            continue;
+          }
+        }
+        const int vcap = M.vertexCapacity();
+        Recording = &wrote;
+        done = splitLongestSide(f, j.Alpha);
+        Recording = nullptr;
+        if (done)
+        {
+          splitDone = true;
+          // the new vertex (if any) is the last one; flips may have happened around it
+          if (M.vertexCapacity() > vcap)
+            touched[0] = M.vertexCapacity() - 1;
+          else
+          {
+            touched[0] = fv[0];
+            touched[1] = fv[1];
+            touched[2] = fv[2];
+          }
+        }
+      }
+      if (Trace > 1)
+        std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f,
+          j.Alpha, done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
+      if (!done)
+      {
+        ++S.failedFaces;
+        continue;
+      }
+      // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
+      if (!splitDone)
+      {
+        if (static_cast<int>(Treated.size()) <= f)
+          Treated.resize(M.faceCapacity(), 0);
+        ++Treated[f];
+      }
+      // re-queue: faces around every touched vertex and their neighbours, and f itself
+      for (int v : touched)
+      {
+        if (v == Invalid || M.isDeletedVertex(v))
+          continue;
+        M.outgoing(v, TmpOut);
+        std::vector<int> ring;
+        for (int h : TmpOut)
+          ring.push_back(M.to(h));
+        ring.push_back(v);
+        for (int u : ring)
+        {
+          M.vertexFaces(u, before);
+          for (int g : before)
+            pushFace(g);
+        }
+      }
+      pushFace(f);
     }
-    pushFace(f);
   }
 }
 
-// ================================================================================================
-// Phase 4: the angle pass leaves vertices that the bound and theta no longer need (its splits are
-// local, and its relocations and flips make room): the coarsening collapses every edge whose
-// collapse keeps each angle of the patch above theta (and the guard) within the bound, shortest
-// first; the relocation pass then raises angles, which lets a second coarsening remove more; a last
-// relocation pass follows, local to what the second coarsening changed. The coarsening changes the
-// whole surface, as the simplification does: it runs only with it. Progress goes from lo to hi.
 void Remesher::finishingPasses(double lo, double hi)
 {
   const bool coarsen = Opt.coarsening && Opt.initialSimplification;
@@ -3408,50 +3589,75 @@ void Remesher::finalRelocation(Scope scope)
   size_t end = 0; // (the vertices with an angle below 60 degrees)
   while (end < order.size() && order[end].first < 60.0 - 1e-9)
     ++end;
-  size_t report = 0;
-  for (size_t i = 0; i < end;)
+  // Batches (Batches, as collapsePass() makes them): from the first vertex of the order not yet
+  // done, the next ones whose footprints (the boxes of their two rings) are apart, at most Batch
+  // of them among Lookahead * Batch, are decided against the mesh as it is now (on both lanes).
+  // Then, in the order, a decision is kept (its vertex done) if the box of what it read meets none
+  // of the boxes of what the relocations made before it in the batch changed: then it is the
+  // decision that vertex would get after those. A vertex whose decision is not kept is decided
+  // again in a later batch. The first decision of a batch is always kept, so every batch marks a
+  // vertex done and the pass ends. Without batches, one vertex at a time in the order.
+  std::vector<char> done(end, 0);
+  size_t first = 0, report = 0;
+  while (true)
   {
-    if (i >= report)
+    while (first < end && done[first])
+      ++first;
+    if (first >= end)
+      break;
+    if (first >= report)
     {
-      if (!reportProgress(static_cast<double>(i) / order.size()))
+      if (!reportProgress(static_cast<double>(first) / order.size()))
         return;
-      report = i + 256;
+      report = first + 256;
     }
-    // Several vertices at once (Windows), as collapsePass() decides edges: the next
-    // vertices of the order are decided on both lanes against the mesh as it is now; then, in the
-    // order, a decision is that of one vertex at a time while no relocation was made before it, or
-    // while the boxes of what the made ones changed do not meet the box of what it read. From the
-    // first that is not, the rest are decided again.
-    const int nw = Windows ? static_cast<int>(std::min<size_t>(Window, end - i)) : 1;
-    if (nw == 1)
+    if (!Batches)
     {
-      if (relocateForQuality(order[i].second, 0.1))
+      if (relocateForQuality(order[first].second, 0.1))
         ++S.finalRelocations;
-      ++i;
+      done[first] = 1;
       continue;
     }
-    int decided[Window] = {};
-    ++WindowsRun;
-    decideWindow(nw, decided, [&](int k, OpScratch& x) {
-      return queryRelocation(order[i + k].second, 0.1, x, CQ[k], k > 0);
-    });
-    bool changed = false;
-    Box wrote;
-    int k = 0;
-    for (; k < nw && decided[k] != 0; ++k)
+    size_t sel[Batch];
+    int nw = 0, looked = 0;
+    for (size_t j = first; j < end && nw < Batch && looked < Lookahead * Batch; ++j)
     {
-      if (changed && wrote.meets(CQ[k].Read))
-        break;
-      if (k > 0)
-        ++LaterKept;
-      if (decided[k] == 2)
+      if (done[j])
+        continue;
+      ++looked;
+      const int v = order[j].second;
+      Box b;
+      addTwoRings(v, Invalid, Op[0], b);
+      bool apart = true;
+      for (int k = 0; k < nw && apart; ++k)
+        apart = !CB[k].Read.meets(b);
+      if (apart)
       {
-        actRelocation(CQ[k], &wrote);
-        ++S.finalRelocations;
-        changed = true;
+        CB[nw].Read = b;
+        sel[nw++] = j;
       }
     }
-    i += k;
+    int decided[Batch] = {};
+    ++BatchesRun;
+    auto decide = [&](int k, OpScratch& x) {
+      return queryRelocation(order[sel[k]].second, 0.1, x, CB[k], k > 0, true);
+    };
+    decideAll(nw, decided, decide);
+    Wrote.clear();
+    for (int k = 0; k < nw; ++k)
+    {
+      if (!stillHolds(k))
+        continue;
+      if (k > 0)
+        ++LaterKept;
+      done[sel[k]] = 1;
+      if (decided[k] == 2)
+      {
+        Wrote.emplace_back();
+        actRelocation(CB[k], &Wrote.back());
+        ++S.finalRelocations;
+      }
+    }
   }
 }
 
@@ -3606,7 +3812,7 @@ bool Remesher::run()
     auto now = std::chrono::steady_clock::now();
     std::fprintf(stderr, "phase %s: %.3f s, certify calls %lld (fail: screen %lld vertex %lld r2i %lld i2r %lld), V %d\n", what,
       std::chrono::duration<double>(now - last).count(), osum(&OpScratch::CertifyCalls), osum(&OpScratch::FailScreen), osum(&OpScratch::FailVertex), osum(&OpScratch::FailR2I), osum(&OpScratch::FailI2R), M.numVertices());
-    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, windows of collapses or relocations %lld (later decisions kept %lld; both depend on timing)\n", S.iterations, osum(&OpScratch::FailCrossing), WindowsRun, LaterKept);
+    std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, batches of collapses or relocations %lld (later decisions kept %lld)\n", S.iterations, osum(&OpScratch::FailCrossing), BatchesRun, LaterKept);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
     std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
     std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));

@@ -54,12 +54,17 @@
  *
  * Determinism: ties are broken by ids, no hashing decides an order, no random numbers. The output
  * does not depend on Options::threads: an operator's bounds run as separate tasks, each on whichever
- * thread takes it, and its decision is that all of them hold. With two threads the collapse passes
- * (simplification, coarsening) and the final relocation also decide a window of the next few edges
- * or vertices at once, one decision per thread, against the same mesh; a decision is kept only if it
- * is the one a pass of one at a time would make (nothing was made before it in the window, or what
- * was made changed nothing it read, by bounding boxes, and its edge is still the queue's next), so
- * they make the same operators in the same order.
+ * thread takes it, and its decision is that all of them hold. The collapse passes (simplification,
+ * coarsening), the angle pass and the final relocation decide batches: up to 16 of the next edges,
+ * faces or vertices whose two rings are apart (chosen among the next 48), all against the same mesh,
+ * on as many threads as there are. Then, in order, a decision is kept only where nothing that an
+ * operator made before it in the batch changed what it read (by bounding boxes), so it is the
+ * decision it would get after those; the others are decided again in a later batch. (In the angle
+ * pass a face's decision covers its collapse, flips and relocations; where none holds, its split
+ * runs then, alone, and what it changes counts as made.) The batches are chosen and kept the same
+ * way on one thread as on several, so the operators and their order are the same on any number.
+ * (The order is the queue's, but for the entries that a batch's operators push and those set
+ * aside, which wait for the next batch. Meshes with seam copies have no batches: one at a time.)
  */
 #ifndef ebrRemesher_h
 #define ebrRemesher_h
@@ -148,13 +153,13 @@ struct Options
   /// triangle whatever the depth). Default 24. Range [0, 40].
   int certifyDepth = 24;
   /// Threads that certify an operator's bounds together (its new triangles, the input faces it
-  /// touches, the crossing test), and with which the collapse passes and the final relocation
-  /// decide two operators at once (see Determinism above); 0 or less means the machine's hardware
+  /// touches, the crossing test), and over which the collapse passes, the angle pass and the final
+  /// relocation spread the decisions of a batch (see Determinism above); 0 or less means the machine's hardware
   /// threads, at most 2. More than the machine's hardware threads (or MaxThreads) gives that many:
   /// more would only spin against each other. The output mesh, its per-face arrays and every
   /// statistic but Stats::threads (and the time) do not depend on it: each bound is computed
-  /// alone, whichever thread runs it, and a decision made beside another is kept only where it is
-  /// the one-at-a-time decision.
+  /// alone, whichever thread runs it, and a batch is chosen, decided and kept the same way on any
+  /// number of threads.
   /// The closest-point query is then called from any of these threads, by one at a time (a mutex),
   /// so it need not be thread-safe; a query that must stay on the caller's thread (thread-local
   /// state) needs threads = 1. The progress callback is only called from the caller's thread.

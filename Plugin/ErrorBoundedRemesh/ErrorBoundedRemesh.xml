@@ -235,13 +235,13 @@
         <IntRangeDomain name="range" min="0" max="16"/>
         <Documentation>
           Expert: threads that certify each operator's bounds together (its new triangles, the
-          input triangles it touches, the self-intersection test) and that decide the next edges of
-          the simplification and coarsening queues, and the next vertices of the final relocation,
-          two at a time (a decision is kept only where it is the one a pass of one at a time
-          makes); 0 (default) means the machine's hardware threads, at most 2; more than the
-          machine's hardware threads gives that many. The output and its arrays do not depend on it
-          (the field data Threads says how many ran). The locator is queried by one thread at a
-          time; progress is reported from the calling thread. Range [0, 16].
+          input triangles it touches, the self-intersection test) and that decide batches of the
+          next edges of the simplification and coarsening queues, of the next faces of the angle
+          pass and of the next vertices of the final relocation (the batches are the same on any
+          number of threads); 0 (default) means the machine's hardware threads, at most 2; more
+          than the machine's hardware threads gives that many. The output and its arrays do not
+          depend on it (the field data Threads says how many ran). The locator is queried by one
+          thread at a time; progress is reported from the calling thread. Range [0, 16].
         </Documentation>
       </IntVectorProperty>
 
