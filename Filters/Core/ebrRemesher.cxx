@@ -858,7 +858,7 @@ private:
   {
     std::atomic<int> taken{ 0 }, deciding{ 0 };
     const int lanes = Lanes->lanes();
-    Lanes->run(2, [&](int, int lane) {
+    Lanes->run(lanes, [&](int, int lane) {
       OpScratch& x = Op[lane];
       {
         struct InlineScope
@@ -951,9 +951,18 @@ private:
   void actRelocation(Decision& q, Box* wrote);
   bool queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track);
   void actFlip(Decision& q, Box* wrote);
-  // While set, every commit() (and every split) grows this box by what it changes (anglePass():
-  // the operators of a batch's face that found no operator of its own, which run one at a time).
+  // While set, every operator made (actCollapse(), actFlip(), actRelocation(), and every split)
+  // grows this box by what it changes (anglePass(): the split of a batch's face that found no
+  // operator of its own, which runs alone, with its flips and relocations).
   Box* Recording = nullptr;
+  // Grows `wrote` (if given) and Recording (if set) by what the operator p changes (addChanged()),
+  // before it is made.
+  void recordChange(Box* wrote, const Proposal& p, const Certificate& c) const
+  {
+    for (Box* b : { wrote, Recording })
+      if (b)
+        addChanged(*b, p, c);
+  }
   long long BatchesRun = 0, LaterKept = 0; // trace: batches decided, decisions after the first kept
 
   // scratch
@@ -2410,8 +2419,6 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
 
 void Remesher::commit(const Proposal& p, Certificate& c)
 {
-  if (Recording)
-    addChanged(*Recording, p, c); // (before: the old faces' corners at their old places)
   const int nf = M.faceCapacity();
   if (static_cast<int>(FErr.size()) < nf)
   {
@@ -2672,8 +2679,7 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
 int Remesher::actCollapse(Decision& q, Box* wrote)
 {
   const int keep = M.to(q.H);
-  if (wrote)
-    addChanged(*wrote, q.P, q.Cert); // (before the collapse: the old faces' corners)
+  recordChange(wrote, q.P, q.Cert); // (before the collapse: the old faces' corners)
   M.collapse(q.H);
   M.setPosition(keep, q.At);
   commit(q.P, q.Cert);
@@ -2713,8 +2719,7 @@ bool Remesher::queryFlip(int e, double margin, OpScratch& x, Decision& q, bool t
 
 void Remesher::actFlip(Decision& q, Box* wrote)
 {
-  if (wrote)
-    addChanged(*wrote, q.P, q.Cert);
+  recordChange(wrote, q.P, q.Cert);
   M.flip(q.E);
   commit(q.P, q.Cert);
   ++S.flips;
@@ -2804,8 +2809,7 @@ bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, 
 
 void Remesher::actRelocation(Decision& q, Box* wrote)
 {
-  if (wrote)
-    addChanged(*wrote, q.P, q.Cert);
+  recordChange(wrote, q.P, q.Cert); // (before the move: the vertex's old place)
   M.setPosition(q.V, q.At);
   for (int f : q.P.OldFaces)
     M.touchFace(f);
@@ -3159,8 +3163,10 @@ void Remesher::collapsePass(bool simplifying)
   // decided again in a later batch. So the pass makes, in order, the collapses of one edge at a
   // time over the batches' order of edges (the queue's order but for the edges a batch's
   // collapses push, which wait for the next batch), and its result does not depend on the
-  // number of lanes or on which lane decided what. Termination as above: only a batch that makes
-  // a collapse puts entries back (a batch without one keeps every decision: nothing was changed).
+  // number of lanes or on which lane decided what. Termination: every batch settles win[0] (its
+  // decision is always kept: a collapse, or the edge is dropped), entries go back only as they
+  // were (set aside, or decided again), and only a collapse pushes new ones: so every batch
+  // either removes a vertex or leaves one entry fewer.
   HeapEntry win[Batch];
   while (next(win[0]))
   {
@@ -3459,7 +3465,7 @@ void Remesher::anglePass()
           }
         }
         const int vcap = M.vertexCapacity();
-        Recording = &wrote;
+        Recording = &wrote; // (what the split and its flips and relocation change)
         done = splitLongestSide(f, j.Alpha);
         Recording = nullptr;
         if (done)
@@ -3513,6 +3519,13 @@ void Remesher::anglePass()
   }
 }
 
+// ================================================================================================
+// Phase 4: the angle pass leaves vertices that the bound and theta no longer need (its splits are
+// local, and its relocations and flips make room): the coarsening collapses every edge whose
+// collapse keeps each angle of the patch above theta (and the guard) within the bound, shortest
+// first; the relocation pass then raises angles, which lets a second coarsening remove more; a last
+// relocation pass follows, local to what the second coarsening changed. The coarsening changes the
+// whole surface, as the simplification does: it runs only with it. Progress goes from lo to hi.
 void Remesher::finishingPasses(double lo, double hi)
 {
   const bool coarsen = Opt.coarsening && Opt.initialSimplification;

@@ -45,12 +45,13 @@
  * whose witnesses it removes or changes (the local update of the paper). Rejection is always safe, so
  * the bound never depends on sampling.
  *
- * Termination. Every loop pops one queue entry per iteration; entries are pushed only by an applied
- * operator, a bounded number each. Collapses remove a vertex, splits add one and stop at
- * Options::maxVertices (and at six generations of splits in one place: a split vertex is one
- * generation younger than the edge it splits); a face id is treated at most 16 times, and all
- * operators together stop at Options::maxOperations. Hence the run ends
- * after finitely many steps whatever the input; hitting a cap is reported in Stats.
+ * Termination. Every batch of a loop settles its first queue entry (its decision is always kept);
+ * the other entries of a batch go back as they were (set aside, or to be decided again), and new
+ * entries are pushed only by an applied operator, a bounded number each. Collapses remove a vertex,
+ * splits add one and stop at Options::maxVertices (and at six generations of splits in one place: a
+ * split vertex is one generation younger than the edge it splits); a face id is treated at most 16
+ * times, and all operators together stop at Options::maxOperations. Hence the run ends after
+ * finitely many steps whatever the input; hitting a cap is reported in Stats.
  *
  * Determinism: ties are broken by ids, no hashing decides an order, no random numbers. The output
  * does not depend on Options::threads: an operator's bounds run as separate tasks, each on whichever
