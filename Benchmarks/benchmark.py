@@ -3,7 +3,7 @@
 angle, measured error, time, peak memory).
 
   Benchmarks/benchmark.py --ebremesh build/bin/ebremesh [--meshes DIR] [--meshmetrics PATH]
-                          [--set quick|issue|full] [--out DIR] [--threads N]
+                          [--set quick|issue] [--out DIR] [--threads N]
 
 Times are wall-clock seconds of the whole ebremesh process (read, remesh, write); peak memory is the
 process's maximum resident set size (os.wait4); the threads the runs used are printed after the table. "error" is the filter's own certified two-sided bound;
