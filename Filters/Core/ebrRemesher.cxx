@@ -485,6 +485,7 @@ private:
   void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
   bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
+  static constexpr size_t LocalWitnesses = 8; // (certifyInputFace())
   std::unique_ptr<TaskLanes> Lanes;
   void addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x);
   void commit(const Proposal& p, Certificate& c);
@@ -536,6 +537,7 @@ private:
     int FanOff, FanN; // more witnesses (a wedge bound's fan): FanWit[FanOff, FanOff + FanN)
     int Depth;
     double Lower, Upper;
+    bool Kept; // far from what the proposal replaces: bounded by the face's old certificate
   };
 
   void evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const;
@@ -561,7 +563,7 @@ private:
     std::vector<int> VRowStamp, VRowOffset;
     std::vector<double> VRowData;
     int VRowBase = -1;
-    long long ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0;
+    long long ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, ILocal = 0;
   };
   mutable std::vector<Scratch> Sc = std::vector<Scratch>(1);
   long long isum(long long Scratch::*m) const
@@ -575,8 +577,13 @@ private:
   // when two decide at once, since each lane's rows are kept under it.
   std::atomic<int> VRowCounter{ 0 };
   /// `vrow`: with sharedRows, the certify() call's stamp of its rows (OpScratch::VRow).
+  /// `keep` (if given): the box [keep[0], keep[1]] of the faces a proposal replaces, where face t's
+  /// old certificate (InErr[t], InWit[t]) held before it. A piece farther than InErr[t] from that
+  /// box keeps its old bound unrefined (a kept piece) and `*kept` is set: the caller must then add
+  /// t's old witnesses that stay (see certifyInputFace()).
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-    std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0);
+    std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0,
+    const Vec3* keep = nullptr, bool* kept = nullptr);
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   /// `hint2`, `hint3`: more faces to start from (or Invalid); `found` (if given): the face the
@@ -693,6 +700,7 @@ private:
     // around the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
     std::vector<Cand> CertAll;
     size_t CertBaseSize = 0;
+    Vec3 OldBox[2]; // prepareInputFaces(): the box of the faces the proposal replaces
     int VRow = 0; // this call's distance-row stamp (VRowCounter)
     CrossScratch Cross;
     std::vector<int> TmpFaces, Ring;
@@ -1576,7 +1584,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // input face under hundreds of small remesh faces was measured at 2 million entries per
 // certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-  std::vector<int>& witnesses, int lane, bool sharedRows, int vrow)
+  std::vector<int>& witnesses, int lane, bool sharedRows, int vrow, const Vec3* keep, bool* kept)
 {
   Scratch& s = Sc[lane];
   const int nc = static_cast<int>(cands.size());
@@ -1646,10 +1654,40 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     faceNormal3.squaredNorm() > 0 && std::isfinite(faceNormal3.squaredNorm());
   // A piece with corners q, from the parent's subset idx[0..n) and its entries src[j][k] at the
   // piece's corner j: bounds, witnesses and the kept subset (appended to s.PIdx / s.PVal).
+  // A kept piece (see the declaration): every point x of it is farther than r = InErr[t] from the
+  // replaced faces. Before the proposal, some face of InWit[t] was within r of x (the old
+  // certificate); that face is then not replaced, so it still is, and the old bound r holds at x
+  // with the old witnesses that stay. (The box test is a lower bound of that distance, with a
+  // margin for its rounding.)
+  const double keepR = keep ? InErr[t] : 0;
+  auto keptPiece = [&](const Vec3 q[3]) {
+    if (!keep)
+      return false;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = std::min({ q[0][a], q[1][a], q[2][a] });
+      const double hi = std::max({ q[0][a], q[1][a], q[2][a] });
+      const double slack = keepR +
+        1e-12 * (std::abs(lo) + std::abs(hi) + std::abs(keep[0][a]) + std::abs(keep[1][a]));
+      if (lo - keep[1][a] > slack || keep[0][a] - hi > slack)
+        return true;
+    }
+    return false;
+  };
   auto makePiece = [&](IPiece& pc, const Vec3 q[3], const double* const src[3], const int* idx,
                      int n, int stride) {
     for (int j = 0; j < 3; ++j)
       pc.Q[j] = q[j];
+    pc.Kept = keptPiece(q);
+    if (pc.Kept)
+    {
+      pc.Off = static_cast<int>(s.PIdx.size());
+      pc.N = pc.FanOff = pc.FanN = 0;
+      pc.W[0] = pc.W[1] = pc.W[2] = Invalid;
+      pc.Lower = 0;
+      pc.Upper = keepR;
+      return;
+    }
     const double cover = coverRadius(q[0], q[1], q[2]);
     if (s.PIdx.capacity() < s.PIdx.size() + n)
       s.PIdx.reserve(std::max(2 * s.PIdx.capacity(), s.PIdx.size() + n));
@@ -1833,7 +1871,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     const IPiece& top = heap.front();
     if (lower > limit)
       return lower;
-    if ((top.Upper <= limit && top.Upper - lower <= tol) || top.Depth >= Opt.certifyDepth ||
+    if (top.Kept || (top.Upper <= limit && top.Upper - lower <= tol) || top.Depth >= Opt.certifyDepth ||
       budget <= 0)
     {
       result = top.Upper;
@@ -1890,6 +1928,11 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     return result;
   for (const auto& pc : heap)
   {
+    if (pc.Kept)
+    {
+      *kept = true;
+      continue;
+    }
     for (int w : pc.W)
       witnesses.push_back(cands[w].Ref);
     for (int k = 0; k < pc.FanN; ++k)
@@ -2346,8 +2389,17 @@ void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x
   }
   ++x.FaceStampNow;
   x.RingStamp = x.FaceStampNow;
+  x.OldBox[0] = Vec3::Constant(Inf);
+  x.OldBox[1] = Vec3::Constant(-Inf);
   for (int f : p.OldFaces)
+  {
     x.FaceStamp[f] = x.RingStamp;
+    for (int v : M.faceVertices(f))
+    {
+      x.OldBox[0] = x.OldBox[0].cwiseMin(M.position(v));
+      x.OldBox[1] = x.OldBox[1].cwiseMax(M.position(v));
+    }
+  }
   for (const auto& t : p.Tris)
     for (int v : t.V)
       addFacesAround(v, x.RingStamp, all, x);
@@ -2412,8 +2464,22 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
       }
     }
   }
-  const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow);
+  // A face with many witnesses is large beside the patch: only its pieces near the replaced faces
+  // are bounded again, the others keep the old certificate (boundInputTriangle()'s kept pieces),
+  // and with it its witnesses that stay. (Below LocalWitnesses a full bound is cheap, and it
+  // forgets witnesses the face no longer needs.)
+  const bool local = InWit[t].size() >= LocalWitnesses;
+  bool kept = false;
+  const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow,
+    local ? x.OldBox : nullptr, &kept);
   c.AffectedBound[i] = b;
+  if (b <= Delta && kept)
+  {
+    ++Sc[lane].ILocal;
+    for (int w : InWit[t])
+      if (std::find(p.OldFaces.begin(), p.OldFaces.end(), w) == p.OldFaces.end())
+        c.Witnesses[i].push_back(w);
+  }
   return b <= Delta;
 }
 
@@ -3828,7 +3894,7 @@ bool Remesher::run()
     std::fprintf(stderr, "   angle-pass iterations %lld, rejected for crossing %lld, batches of collapses or relocations %lld (later decisions kept %lld)\n", S.iterations, osum(&OpScratch::FailCrossing), BatchesRun, LaterKept);
     std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
     std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
-    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld)\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins));
+    std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld), local %lld\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins), isum(&Scratch::ILocal));
     last = now;
   };
   lap("setup");

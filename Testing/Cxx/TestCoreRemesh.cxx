@@ -920,6 +920,23 @@ TEST_CASE(TinyBoundOnFlatFacesIsCertifiedWithoutRefiningToIt)
   CHECK_MSG(c.R.triangles.size() < 100, std::to_string(c.R.triangles.size()) + " faces");
 }
 
+TEST_CASE(LargeInputFacesAreBoundedAgainOnlyNearTheChange)
+{
+  // Two input triangles, a 12 x 1 strip folded along its diagonal (angles of 4.8 degrees), remeshed
+  // at 30 degrees within 1e-4 of the diagonal: the strip's two faces end up under dozens of remesh
+  // faces each, so every operator changes the certificate of a face much larger than its patch.
+  // Such a face is bounded again only near the patch, the rest keeping its old bound and
+  // witnesses (boundInputTriangle()'s kept pieces). The decisions are those of bounding the whole
+  // face (here 3.8 times slower; a two-triangle fuzz input at delta 1e-9 took 151 s instead of 10).
+  // The dense sampling of runAndCheck() checks that what was kept still holds.
+  Soup s;
+  s.P = { Vec3(0, 0, 0), Vec3(12, 0, 0), Vec3(12, 1, 0.3), Vec3(0, 1, 0) };
+  s.T = { { 0, 1, 2 }, { 0, 2, 3 } };
+  auto c = runAndCheck(s, 30, 1e-4, true, 40);
+  CHECK(c.R.ok);
+  CHECK_MSG(c.R.triangles.size() > 20, std::to_string(c.R.triangles.size()) + " faces");
+}
+
 TEST_CASE(SharpBoundaryCornerIsNotSplitForNothing)
 {
   // One triangle with a 5-degree corner: that corner is on the boundary and stays (within the bound),
