@@ -683,10 +683,10 @@ private:
 
   // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
   // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
-  // others serve the batches of collapsePass() and finalRelocation() (decideBatch()), where each
-  // lane decides operators of its own (Inline: the certify() tasks of such a decision run on its
-  // own lane, Lane, and on the other lane once that one has nothing left to decide). The counters
-  // are summed for the trace.
+  // others serve the batches of collapsePass(), anglePass() and finalRelocation() (decideBatch()),
+  // where each lane decides operators of its own (Inline: the certify() tasks of such a decision
+  // run on its own lane, Lane, and on the other lanes once they have nothing left to decide). The
+  // counters are summed for the trace.
   struct alignas(64) OpScratch
   {
     std::vector<int> FaceStamp; // per remesh face
@@ -880,7 +880,7 @@ private:
           }
         } scope{ x.Inline, deciding };
         deciding.fetch_add(1);
-        x.Inline = true; // (no task batches of its own: both lanes are deciding)
+        x.Inline = true; // (no task batches of its own: every lane is deciding)
         for (int i; (i = taken.fetch_add(1)) < n;)
           decided[i] = decide(i, x) ? 2 : 1;
       }
@@ -918,8 +918,8 @@ private:
         decided[i] = decide(i, Op[0]) ? 2 : 1;
   }
 
-  // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()) or a
-  // relocation (queryRelocation(), actRelocation()).
+  // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()), a flip
+  // (queryFlip(), actFlip()) or a relocation (queryRelocation(), actRelocation()).
   struct Decision
   {
     int H = Invalid; // a collapse: the halfedge to collapse (its head survives)
@@ -931,13 +931,22 @@ private:
     Box Read; // with tracking: every place of the remesh the decision read
   };
   Decision CQ; // (tryCollapse(), tryRelocate(), relocateForQuality(): one at a time)
-  // The batches of collapsePass() and finalRelocation(): at most Batch edges or vertices decided
-  // at once, chosen among the next Lookahead * Batch; their decisions; the boxes of what each
-  // operator made in a batch changed; the entries set aside (collapsePass()).
+  // The batches of collapsePass(), anglePass() and finalRelocation(): at most Batch edges, faces or
+  // vertices decided at once, chosen among the next Lookahead * Batch; their decisions; the boxes
+  // of what each operator made in a batch changed; the queue entries set aside.
   static constexpr int Batch = 16, Lookahead = 3;
   Decision CB[Batch];
   std::vector<Box> Wrote;
   HeapEntry Aside[Lookahead * Batch];
+  // Whether the footprint b meets none of the batch's first n footprints (CB[k].Read, which the
+  // decisions start from).
+  bool apartFromBatch(const Box& b, int n) const
+  {
+    for (int k = 0; k < n; ++k)
+      if (CB[k].Read.meets(b))
+        return false;
+    return true;
+  }
   // Whether the decision CB[i] is still the one it would be now: no box of what the batch's
   // operators made so far meets the box of what it read.
   bool stillHolds(int i) const
@@ -947,14 +956,14 @@ private:
         return false;
     return true;
   }
-  // Whether collapsePass() and finalRelocation() decide batches (on one lane too: the batches
-  // make the result, so every lane count has them). Not with seams: a seam vertex's copies are
-  // read through the link condition, which the boxes do not follow.
+  // Whether collapsePass(), anglePass() and finalRelocation() decide batches (on one lane too: the
+  // batches make the result, so every lane count has them). Not with seams: a seam vertex's copies
+  // are read through the link condition, which the boxes do not follow.
   bool Batches = false;
-  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track, bool seeded = false);
+  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
   /// `wrote` (if given) grows by what the operator changes (addChanged()).
   int actCollapse(Decision& q, Box* wrote);
-  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track, bool seeded = false);
+  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
   bool queryRelocationTo(int v, const Vec3& target, double requiredMin, OpScratch& x, Decision& q, bool track);
   void actRelocation(Decision& q, Box* wrote);
   bool queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track);
@@ -2618,20 +2627,13 @@ int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 // The query of a collapse of h's edge: true, with the collapse decided in q (halfedge, position,
 // proposal, certificate), if one of the tried positions passes every constraint. It changes
 // nothing but x, q and the lanes' scratch, so several can run at once (decideBatch()). With
-// `track`, q.Read gets every place of the remesh it read (see collapsePass()).
-bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track, bool seeded)
+// `track`, q.Read, which the caller gives the box of the two rings of the edge's vertices (what
+// the proposals' faces, the link condition, the valences and the certificates' rings read: its
+// footprint in a batch), grows by every other place of the remesh the query reads.
+bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track)
 {
   if (track)
   {
-    // the faces around the edge's vertices and around their neighbours (the proposals' faces,
-    // the link condition and valences, the certificates' rings): every vertex of the faces around
-    // the edge, and every neighbour of those (the corners of the faces around them); `seeded`:
-    // q.Read holds them already
-    if (!seeded)
-    {
-      q.Read = Box();
-      addTwoRings(M.from(h), M.to(h), x, q.Read);
-    }
     // the faces whose queue entries protect the edge's vertices (the coarsening's quality rule)
     for (int v : { M.from(h), M.to(h) })
       if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !M.isDeletedFace(SplitCause[v]))
@@ -2833,16 +2835,12 @@ bool Remesher::relocateForQuality(int v, double margin)
 
 // The query of relocateForQuality(): true, with the relocation decided in q, if a target passes
 // every constraint. Like queryCollapse(), it changes nothing but x, q and the lanes' scratch; with
-// `track`, q.Read gets every place of the remesh it read.
-bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track, bool seeded)
+// `track`, q.Read, which the caller gives the box of v's two rings, grows by every other place of
+// the remesh it reads.
+bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track)
 {
   if (M.isLocked(v) || M.isIsolated(v))
     return false;
-  if (track && !seeded) // (seeded: q.Read holds v's two rings already)
-  {
-    q.Read = Box();
-    addTwoRings(v, Invalid, x, q.Read);
-  }
   M.outgoing(v, x.Ring);
   Vec3 c = Vec3::Zero();
   int n = 0;
@@ -3220,13 +3218,14 @@ void Remesher::collapsePass(bool simplifying)
       gridRebuild();
     pushEdgesAround(keep);
   };
-  // Batches: the next edges of the queue, win[0...nw), are decided against the mesh as it is now
-  // (on both lanes, each decision alone on its lane). Then, in that order, a decision is kept if
-  // its edge is not stale and the box of what it read (its edge's two rings, every position it
-  // tried, the input faces and witnesses its certificates read) meets none of the boxes of what
-  // the collapses made before it in the batch changed: then it is the decision that edge would
-  // get after those collapses. A decision not kept puts its entry back into the queue, to be
-  // decided again in a later batch. So the pass makes, in order, the collapses of one edge at a
+  // Batches: the next edges of the queue whose footprints are apart, win[0...nw), at most Batch
+  // among Lookahead * Batch, are decided against the mesh as it is now (on every lane, each
+  // decision alone on its lane). Then, in that order, a decision is kept if its edge is not stale
+  // and the box of what it read (its edge's two rings, every position it tried, the input faces
+  // and witnesses its certificates read) meets none of the boxes of what the collapses made
+  // before it in the batch changed: then it is the decision that edge would get after those
+  // collapses. A decision not kept puts its entry back into the queue, to be decided again in a
+  // later batch. So the pass makes, in order, the collapses of one edge at a
   // time over the batches' order of edges (the queue's order but for the edges a batch's
   // collapses push, which wait for the next batch), and its result does not depend on the
   // number of lanes or on which lane decided what. Termination: every batch settles win[0] (its
@@ -3239,12 +3238,9 @@ void Remesher::collapsePass(bool simplifying)
     int nw = 1;
     if (Batches)
     {
-      // (each edge's footprint, the box of its two rings, which its decision's box starts from)
-      Box* foot[Batch];
-      for (int k = 0; k < Batch; ++k)
-        foot[k] = &CB[k].Read;
-      *foot[0] = Box();
-      addTwoRings(M.from(2 * win[0].Id), M.to(2 * win[0].Id), Op[0], *foot[0]);
+      // (each edge's footprint, the box of its two rings, is where its decision's box starts)
+      CB[0].Read = Box();
+      addTwoRings(M.from(2 * win[0].Id), M.to(2 * win[0].Id), Op[0], CB[0].Read);
       int na = 0, looked = 1;
       HeapEntry en;
       while (nw < Batch && looked < Lookahead * Batch && next(en))
@@ -3254,19 +3250,16 @@ void Remesher::collapsePass(bool simplifying)
         // footprint already, so does the footprint)
         Box b;
         addOneRings(M.from(2 * en.Id), M.to(2 * en.Id), TmpOut, b);
-        bool apart = true;
-        for (int k = 0; k < nw && apart; ++k)
-          apart = !foot[k]->meets(b);
+        bool apart = apartFromBatch(b, nw);
         if (apart)
         {
           addTwoRings(M.from(2 * en.Id), M.to(2 * en.Id), Op[0], b);
-          for (int k = 0; k < nw && apart; ++k)
-            apart = !foot[k]->meets(b);
+          apart = apartFromBatch(b, nw);
         }
         if (apart)
         {
           win[nw] = en;
-          *foot[nw++] = b;
+          CB[nw++].Read = b;
         }
         else
           Aside[na++] = en;
@@ -3286,7 +3279,7 @@ void Remesher::collapsePass(bool simplifying)
     int decided[Batch] = {}; // 1 no collapse, 2 a collapse
     ++BatchesRun;
     auto decide = [&](int i, OpScratch& x) {
-      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CB[i], i > 0, true);
+      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CB[i], i > 0);
     };
     decideAll(nw, decided, decide);
     Wrote.clear();
@@ -3354,7 +3347,7 @@ void Remesher::anglePass()
     Decision& q = CB[i];
     const bool track = i > 0;
     j.Kind = 0;
-    if (queryCollapse(j.H, j.Alpha, false, x, q, track, true))
+    if (queryCollapse(j.H, j.Alpha, false, x, q, track))
     {
       j.Kind = 1;
       return true;
@@ -3378,7 +3371,7 @@ void Remesher::anglePass()
         }
     }
     for (int v : { M.from(j.H), M.to(j.H), M.to(M.next(j.H)) })
-      if (queryRelocation(v, 0.1, x, q, track, true))
+      if (queryRelocation(v, 0.1, x, q, track))
       {
         j.Kind = 3;
         j.V = v;
@@ -3427,10 +3420,7 @@ void Remesher::anglePass()
       {
         addTwoRings(fv[0], fv[1], Op[0], b);
         addTwoRings(fv[2], Invalid, Op[0], b);
-        bool apart = true;
-        for (int k = 0; k < nw && apart; ++k)
-          apart = !CB[k].Read.meets(b);
-        if (!apart)
+        if (!apartFromBatch(b, nw))
         {
           Aside[na++] = en;
           continue;
@@ -3558,11 +3548,7 @@ void Remesher::anglePass()
       }
       // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
       if (!splitDone)
-      {
-        if (static_cast<int>(Treated.size()) <= f)
-          Treated.resize(M.faceCapacity(), 0);
-        ++Treated[f];
-      }
+        ++Treated[f]; // (sized for f when it was taken)
       // re-queue: faces around every touched vertex and their neighbours, and f itself
       for (int v : touched)
       {
@@ -3670,7 +3656,7 @@ void Remesher::finalRelocation(Scope scope)
     ++end;
   // Batches (Batches, as collapsePass() makes them): from the first vertex of the order not yet
   // done, the next ones whose footprints (the boxes of their two rings) are apart, at most Batch
-  // of them among Lookahead * Batch, are decided against the mesh as it is now (on both lanes).
+  // of them among Lookahead * Batch, are decided against the mesh as it is now (on every lane).
   // Then, in the order, a decision is kept (its vertex done) if the box of what it read meets none
   // of the boxes of what the relocations made before it in the batch changed: then it is the
   // decision that vertex would get after those. A vertex whose decision is not kept is decided
@@ -3707,19 +3693,17 @@ void Remesher::finalRelocation(Scope scope)
       const int v = order[j].second;
       Box b;
       addTwoRings(v, Invalid, Op[0], b);
-      bool apart = true;
-      for (int k = 0; k < nw && apart; ++k)
-        apart = !CB[k].Read.meets(b);
-      if (apart)
+      if (apartFromBatch(b, nw))
       {
         CB[nw].Read = b;
         sel[nw++] = j;
       }
     }
     int decided[Batch] = {};
-    ++BatchesRun;
+    if (nw > 1)
+      ++BatchesRun;
     auto decide = [&](int k, OpScratch& x) {
-      return queryRelocation(order[sel[k]].second, 0.1, x, CB[k], k > 0, true);
+      return queryRelocation(order[sel[k]].second, 0.1, x, CB[k], k > 0);
     };
     decideAll(nw, decided, decide);
     Wrote.clear();
