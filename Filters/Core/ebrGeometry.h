@@ -305,6 +305,123 @@ inline bool trianglesCross(const Vec3 t[3], const Vec3 u[3], double eps)
   return false;
 }
 
+/// Distance between the segments [p, q] and [a, b] (either may be a point).
+inline double segmentSegmentDistance(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b)
+{
+  const Vec3 d1 = q - p, d2 = b - a, r = p - a;
+  const double A = d1.squaredNorm(), E = d2.squaredNorm(), F = d2.dot(r);
+  double s = 0, t = 0;
+  if (!(A > 0) && !(E > 0))
+    return r.norm();
+  if (!(A > 0))
+    t = std::clamp(F / E, 0.0, 1.0);
+  else
+  {
+    const double C = d1.dot(r);
+    if (!(E > 0))
+      s = std::clamp(-C / A, 0.0, 1.0);
+    else
+    {
+      // the closest points of the two lines, then clamped to the segments (a parallel pair takes
+      // s = 0 first; the clamping of t then finds the pair's closest points all the same)
+      const double B = d1.dot(d2), den = A * E - B * B;
+      s = den > 0 ? std::clamp((B * F - C * E) / den, 0.0, 1.0) : 0.0;
+      t = (B * s + F) / E;
+      if (t < 0)
+      {
+        t = 0;
+        s = std::clamp(-C / A, 0.0, 1.0);
+      }
+      else if (t > 1)
+      {
+        t = 1;
+        s = std::clamp((B - C) / A, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p + s * d1) - (a + t * d2)).norm();
+}
+
+/// True if the segment [p, q] comes within tol of the triangle (a, b, c): it crosses it, touches it
+/// or passes closer than tol (a degenerate triangle counts as met where the segment reaches its
+/// line). Both ends farther than tol on one side of the plane: false at once.
+inline bool segmentNearTriangle(
+  const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, double tol)
+{
+  const Vec3 n = (b - a).cross(c - a);
+  const double dp = n.dot(p - a), dq = n.dot(q - a), lim = tol * tol * n.squaredNorm();
+  if ((dp > 0 && dq > 0 && dp * dp > lim && dq * dq > lim) ||
+    (dp < 0 && dq < 0 && dp * dp > lim && dq * dq > lim))
+    return false;
+  if ((dp > 0 && dq < 0) || (dp < 0 && dq > 0))
+  {
+    const Vec3 x = p + (dp / (dp - dq)) * (q - p);
+    if ((b - a).cross(x - a).dot(n) >= 0 && (c - b).cross(x - b).dot(n) >= 0 &&
+      (a - c).cross(x - c).dot(n) >= 0)
+      return true;
+  }
+  return distanceToTriangle(p, a, b, c) <= tol || distanceToTriangle(q, a, b, c) <= tol ||
+    segmentSegmentDistance(p, q, a, b) <= tol || segmentSegmentDistance(p, q, b, c) <= tol ||
+    segmentSegmentDistance(p, q, c, a) <= tol;
+}
+
+/// True if triangles t and u meet anywhere but at the corners they share (corners at the same
+/// position are shared): they cross (trianglesCross(), with its margin eps), touch, overlap in one
+/// plane, or come closer than tol. Two shared corners (neighbours across an edge) are left to the
+/// fold-over test: false. With one shared corner s they meet elsewhere exactly where the edge of
+/// one opposite s comes to the other (their intersection is convex and holds s; its far end lies on
+/// such an edge). With none, a contact that is not a crossing puts a corner of one on the other's
+/// plane, so only then are the edges' distances computed.
+inline bool trianglesMeet(const Vec3 t[3], const Vec3 u[3], double eps, double tol)
+{
+  int shared = 0, st = 0, su = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (t[i] == u[j])
+      {
+        ++shared;
+        st = i;
+        su = j;
+      }
+  if (shared >= 2)
+    return false;
+  if (shared == 1)
+  {
+    const Vec3 &t1 = t[(st + 1) % 3], &t2 = t[(st + 2) % 3], &u1 = u[(su + 1) % 3], &u2 = u[(su + 2) % 3];
+    return segmentCrossesTriangle(t1, t2, u[0], u[1], u[2], eps) ||
+      segmentCrossesTriangle(u1, u2, t[0], t[1], t[2], eps) ||
+      segmentNearTriangle(t1, t2, u[0], u[1], u[2], tol) ||
+      segmentNearTriangle(u1, u2, t[0], t[1], t[2], tol);
+  }
+  if (trianglesCross(t, u, eps))
+    return true;
+  const Vec3 nt = (t[1] - t[0]).cross(t[2] - t[0]), nu = (u[1] - u[0]).cross(u[2] - u[0]);
+  const double lt = tol * tol * nt.squaredNorm(), lu = tol * tol * nu.squaredNorm();
+  bool onPlane = false;
+  for (int k = 0; k < 3 && !onPlane; ++k)
+  {
+    const double a = nu.dot(t[k] - u[0]), b = nt.dot(u[k] - t[0]);
+    onPlane = a * a <= lu || b * b <= lt;
+  }
+  if (!onPlane)
+    return false;
+  for (int k = 0; k < 3; ++k)
+    if (segmentNearTriangle(t[k], t[(k + 1) % 3], u[0], u[1], u[2], tol) ||
+      segmentNearTriangle(u[k], u[(k + 1) % 3], t[0], t[1], t[2], tol))
+      return true;
+  return false;
+}
+
+/// The contact tolerance of trianglesMeet() for a triangle: 1e-9 of its longest edge, plus 45
+/// roundings of its largest coordinate (points placed on another face by a projection lie that
+/// close to its plane, on either side).
+inline double contactTolerance(const Vec3 t[3])
+{
+  const double l2 = std::max({ (t[1] - t[0]).squaredNorm(), (t[2] - t[1]).squaredNorm(), (t[0] - t[2]).squaredNorm() });
+  const double c = std::max({ t[0].cwiseAbs().maxCoeff(), t[1].cwiseAbs().maxCoeff(), t[2].cwiseAbs().maxCoeff() });
+  return 1e-9 * std::sqrt(l2) + 1e-14 * c;
+}
+
 /**
  * Normal of a plane through the common edge (e0, e1) of two triangles with third corners p1 and p2,
  * bisecting their dihedral angle: near the edge, points on its positive side are closer to the first

@@ -662,8 +662,8 @@ private:
   void gridRemove(int f);
   struct CrossScratch;
   bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
-  bool crossedBefore(const Proposal& p, int g, double eps) const;
-  bool oldPairCrossed(const Proposal& p, int i, int j, double eps) const;
+  bool crossedBefore(const Proposal& p, int g, double eps, double tol) const;
+  bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol) const;
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
   // line of its own, as the other tasks' scratch)
   struct alignas(64) CrossScratch
@@ -675,8 +675,8 @@ private:
     // whole box where it has no such vertex), and the tolerance of its crossing tests
     struct Geometry
     {
-      Vec3 P[3], Lo, Hi, RimLo, RimHi;
-      double Eps;
+      Vec3 P[3], Lo, Hi, RimLo, RimHi; // (the boxes grown by Tol)
+      double Eps, Tol;                 // trianglesCross()'s margin, contactTolerance()
     };
     std::vector<Geometry> Tri;
   };
@@ -2028,7 +2028,7 @@ void Remesher::gridRemove(int f)
 
 // True if one of the faces a proposal replaces already crosses face g: the crossing is then the
 // input's own (an input that intersects itself), not one the operator makes.
-bool Remesher::crossedBefore(const Proposal& p, int g, double eps) const
+bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol) const
 {
   auto gv = M.faceVertices(g);
   const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
@@ -2036,7 +2036,7 @@ bool Remesher::crossedBefore(const Proposal& p, int g, double eps) const
   {
     auto fv = M.faceVertices(f);
     const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-    if (trianglesCross(tp, up, eps))
+    if (trianglesMeet(tp, up, eps, tol))
       return true;
   }
   return false;
@@ -2068,11 +2068,13 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
     const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
       (tp[0] - tp[2]).squaredNorm() });
     G.Eps = 1e-12 * scale * std::sqrt(scale);
-    G.Lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]);
-    G.Hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]);
+    G.Tol = contactTolerance(tp);
+    const Vec3 grow = Vec3::Constant(G.Tol);
+    G.Lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]) - grow;
+    G.Hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]) + grow;
     const int k = t.V[0] == p.Moved ? 0 : t.V[1] == p.Moved ? 1 : t.V[2] == p.Moved ? 2 : -1;
-    G.RimLo = k < 0 ? G.Lo : tp[(k + 1) % 3].cwiseMin(tp[(k + 2) % 3]);
-    G.RimHi = k < 0 ? G.Hi : tp[(k + 1) % 3].cwiseMax(tp[(k + 2) % 3]);
+    G.RimLo = k < 0 ? G.Lo : Vec3(tp[(k + 1) % 3].cwiseMin(tp[(k + 2) % 3]) - grow);
+    G.RimHi = k < 0 ? G.Hi : Vec3(tp[(k + 1) % 3].cwiseMax(tp[(k + 2) % 3]) + grow);
   }
   for (int i = 0; i < nt; ++i)
   {
@@ -2102,7 +2104,7 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
             shared += a == b ? 1 : 0;
         if (shared >= 2)
           continue;
-        if (trianglesCross(G.P, up, G.Eps) && !crossedBefore(p, g, G.Eps))
+        if (trianglesMeet(G.P, up, G.Eps, G.Tol) && !crossedBefore(p, g, G.Eps, G.Tol))
           return true;
       }
     }
@@ -2126,24 +2128,15 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
       if (!ij && !ji)
         continue;
       const auto& u = p.Tris[j];
-      int shared = 0, st = -1, su = -1; // (st, su: the corners of a shared vertex)
+      int sharedIds = 0;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
-          if (t.V[a] == u.V[b])
-          {
-            ++shared;
-            st = a;
-            su = b;
-          }
-      if (shared >= 2)
+          sharedIds += t.V[a] == u.V[b] ? 1 : 0;
+      if (sharedIds >= 2)
         continue; // neighbours across an edge: the fold-over test's
-      bool cross;
-      if (shared == 1 && t.V[st] == p.Moved)
-        cross = (ij && segmentCrossesTriangle(G.P[(st + 1) % 3], G.P[(st + 2) % 3], H.P[0], H.P[1], H.P[2], G.Eps)) ||
-          (ji && segmentCrossesTriangle(H.P[(su + 1) % 3], H.P[(su + 2) % 3], G.P[0], G.P[1], G.P[2], G.Eps));
-      else
-        cross = meet(G.Lo, G.Hi, H.Lo, H.Hi) && trianglesCross(G.P, H.P, G.Eps);
-      if (cross && !oldPairCrossed(p, i, j, G.Eps))
+      // (with the centre shared, trianglesMeet() tests the rims, what ij and ji pruned for)
+      if (trianglesMeet(G.P, H.P, G.Eps, std::max(G.Tol, H.Tol)) &&
+        !oldPairCrossed(p, i, j, G.Eps, std::max(G.Tol, H.Tol)))
         return true;
     }
   }
@@ -2153,7 +2146,7 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
 // True if the faces that new triangles i and j replace (the same ids: a collapse or a relocation
 // keeps each surviving face's id) crossed each other already: the crossing is then the input's own
 // (an input that intersects itself within one star), as crossedBefore() allows for other faces.
-bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps) const
+bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol) const
 {
   const int fi = p.Tris[i].Id, fj = p.Tris[j].Id;
   auto replaced = [&](int f) {
@@ -2165,7 +2158,7 @@ bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps) const
   auto fv = M.faceVertices(fi), gv = M.faceVertices(fj);
   const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
   const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-  return trianglesCross(tp, up, eps);
+  return trianglesMeet(tp, up, eps, tol);
 }
 
 // Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.

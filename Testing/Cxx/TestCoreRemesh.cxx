@@ -1074,6 +1074,56 @@ TEST_CASE(CrossingTestCoversTheEdgesOfTheOtherSurface)
   CHECK(!ebr::trianglesCross(t, u, eps));
 }
 
+TEST_CASE(FacesThatTouchOrOverlapMeet)
+{
+  // What the crossing constraint refuses since max planck at 40 degrees came out with ten face
+  // pairs that meshmetrics (CGAL, exact) reported intersecting and trianglesCross() did not: a
+  // vertex projected onto the other sheet of a knife-edge fold, 5e-15 from the plane of a face of
+  // that sheet and inside it, and two faces of one star lying in one plane and overlapping.
+  const double eps = 1e-12, tol = 1e-9;
+  const Vec3 t[3] = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  // a corner on the face's interior, off its plane by 5e-15, the rest of the face above it
+  const Vec3 touch[3] = { Vec3(0.25, 0.25, 5e-15), Vec3(0.3, 0.2, 1), Vec3(0.2, 0.4, 1) };
+  CHECK(!ebr::trianglesCross(t, touch, eps)); // (what the old test saw)
+  CHECK(ebr::trianglesMeet(t, touch, eps, tol));
+  CHECK(ebr::trianglesMeet(touch, t, eps, tol));
+  // the same face lifted by 1e-6 does not meet it
+  const Vec3 above[3] = { Vec3(0.25, 0.25, 1e-6), Vec3(0.3, 0.2, 1), Vec3(0.2, 0.4, 1) };
+  CHECK(!ebr::trianglesMeet(t, above, eps, tol));
+  // a proper crossing still meets
+  const Vec3 through[3] = { Vec3(0.25, 0.25, -1), Vec3(0.3, 0.2, 1), Vec3(0.2, 0.4, 1) };
+  CHECK(ebr::trianglesMeet(t, through, eps, tol));
+  // an edge lying on the face, across it, the third corner above
+  const Vec3 edgeOn[3] = { Vec3(-0.5, 0.3, 0), Vec3(1.5, 0.3, 0), Vec3(0.5, 0.3, 1) };
+  CHECK(ebr::trianglesMeet(t, edgeOn, eps, tol));
+  // one plane, sharing the corner (0, 0, 0): overlapping wedges meet, wedges side by side do not
+  const Vec3 overlap[3] = { Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(-0.2, 1, 0) };
+  const Vec3 beside[3] = { Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0.5, 0) };
+  CHECK(!ebr::trianglesCross(t, overlap, eps));
+  CHECK(ebr::trianglesMeet(t, overlap, eps, tol));
+  CHECK(!ebr::trianglesMeet(t, beside, eps, tol)); // (shares the edge to (0, 1, 0): the fold test's)
+  const Vec3 beside1[3] = { Vec3(0, 0, 0), Vec3(-0.1, 1, 0), Vec3(-1, 0.5, 0) };
+  CHECK(!ebr::trianglesMeet(t, beside1, eps, tol));
+  // sharing a corner, bent away from each other, or one overlapping the other out of the plane
+  const Vec3 bent[3] = { Vec3(1, 0, 0), Vec3(1, 1, 1), Vec3(2, 0, 1) };
+  CHECK(!ebr::trianglesMeet(t, bent, eps, tol));
+  const Vec3 folded[3] = { Vec3(1, 0, 0), Vec3(0.1, 0.1, 0), Vec3(0.3, 0.3, 1) };
+  CHECK(ebr::trianglesMeet(t, folded, eps, tol));
+  // coplanar and apart, near and apart, near within the tolerance
+  const Vec3 far[3] = { Vec3(2, 2, 0), Vec3(3, 2, 0), Vec3(2, 3, 0) };
+  const Vec3 near[3] = { Vec3(0.5 + 1e-6, 0.5 + 1e-6, 0), Vec3(2, 1, 0), Vec3(1, 2, 0) };
+  const Vec3 nearer[3] = { Vec3(0.5 + 1e-11, 0.5 + 1e-11, 0), Vec3(2, 1, 0), Vec3(1, 2, 0) };
+  CHECK(!ebr::trianglesMeet(t, far, eps, tol));
+  CHECK(!ebr::trianglesMeet(t, near, eps, tol));
+  CHECK(ebr::trianglesMeet(t, nearer, eps, tol));
+  // the segment distance against its definition on a few pairs
+  CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 1), Vec3(0.5, 1, 1)) - 1) < 1e-15);
+  CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1, 0), Vec3(3, 1, 0)) - std::sqrt(2.0)) < 1e-15);
+  CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.2, 0.5, 0), Vec3(0.8, 0.5, 0)) - 0.5) < 1e-15);
+  CHECK(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)) < 1e-15);
+  CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(3, 4, 0), Vec3(3, 4, 0)) - 5) < 1e-15);
+}
+
 TEST_CASE(ThinShellDoesNotCrossItself)
 {
   // a flattened ellipsoid: two sheets closer than twice the bound almost everywhere, so collapses and
