@@ -18,7 +18,9 @@
  * maximum is reached at a corner; both directions of the Hausdorff distance are bounded that way with
  * longest-edge refinement where needed, against a vtkStaticCellLocator built once on the input. An
  * operator whose result cannot be certified within the bound (0.999 of it, a margin for rounding) is
- * not applied, nor one that would make the surface cross itself.
+ * not applied, nor one that would make the surface cross or touch itself. (PLY and STL files store
+ * 32-bit floats; their rounding can make two sheets closer than 6e-8 of the coordinates cross in the
+ * written file. VTK's XML and legacy formats keep doubles.)
  *
  * Input: vtkPolyData, whatever a scanner, a CAD exporter or a simulation produced. What happens to
  * each kind of bad input (docs/ROBUSTNESS.md lists the test of each):

@@ -485,7 +485,7 @@ private:
   void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
   bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
-  static constexpr size_t LocalWitnesses = 8; // (certifyInputFace())
+  static constexpr size_t LocalWitnesses = 32; // (certifyInputFace())
   std::unique_ptr<TaskLanes> Lanes;
   void addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x);
   void commit(const Proposal& p, Certificate& c);
@@ -2469,7 +2469,9 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
   // A face with many witnesses is large beside the patch: only its pieces near the replaced faces
   // are bounded again, the others keep the old certificate (boundInputTriangle()'s kept pieces),
   // and with it its witnesses that stay. (Below LocalWitnesses a full bound is cheap, and it
-  // forgets witnesses the face no longer needs.)
+  // forgets witnesses the face no longer needs. At 32 the outputs of the twelve issue-set meshes at
+  // theta 30 to 40 are those of full bounds; at 8 about 150 faces of the elephant were bounded
+  // locally, and half the outputs took other paths.)
   const bool local = InWit[t].size() >= LocalWitnesses;
   bool kept = false;
   const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow,

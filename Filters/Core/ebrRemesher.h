@@ -11,8 +11,8 @@
  *  - every angle is at least theta where that was reachable within delta and the caps; the achieved
  *    minimum is reported and may be lower (Stats::reachedMinAngle says which);
  *  - components, boundary loops, genus and orientability are those of M_I; no operator flips a face
- *    or makes a new triangle cross another face of M_R, old or new (a hash grid of M_R finds the
- *    candidates).
+ *    or makes a new triangle cross, touch or overlap another face of M_R, old or new, beyond the
+ *    corners they share (trianglesMeet(); a hash grid of M_R finds the candidates).
  *
  * Phases (each function in the .cxx names its step):
  *  1. Copy the input into the half-edge mesh (Mesh::fromTriangles), each face its own witness.
