@@ -353,6 +353,25 @@ inline bool segmentNearTriangle(
   if ((dp > 0 && dq > 0 && dp * dp > lim && dq * dq > lim) ||
     (dp < 0 && dq < 0 && dp * dp > lim && dq * dq > lim))
     return false;
+  // Separating axes (the segment's direction across each edge, and each edge's normal in the
+  // plane): a gap wider than tol along a unit axis is a lower bound of the distance. (Projections
+  // relative to a, so that their rounding is that of the faces' size.)
+  {
+    const Vec3 d = q - p, e[3] = { b - a, c - b, a - c };
+    const Vec3 rp = p - a, rq = q - a, rb = b - a, rc = c - a;
+    for (int k = 0; k < 6; ++k)
+    {
+      const Vec3 ax = k < 3 ? Vec3(d.cross(e[k])) : Vec3(n.cross(e[k - 3]));
+      const double l2 = ax.squaredNorm();
+      if (!(l2 > 0))
+        continue;
+      const double s0 = ax.dot(rp), s1 = ax.dot(rq), t1 = ax.dot(rb), t2 = ax.dot(rc);
+      const double gap = std::max(std::min({ 0.0, t1, t2 }) - std::max(s0, s1),
+        std::min(s0, s1) - std::max({ 0.0, t1, t2 }));
+      if (gap > 0 && gap * gap > tol * tol * l2)
+        return false;
+    }
+  }
   if ((dp > 0 && dq < 0) || (dp < 0 && dq > 0))
   {
     const Vec3 x = p + (dp / (dp - dq)) * (q - p);
