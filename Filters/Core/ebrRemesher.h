@@ -42,8 +42,9 @@
  * operator is applied only if every triangle it creates
  * and every input triangle whose certificate it invalidates is certified within delta. Certificates of
  * input faces remember their "witness" remesh faces; an operator re-examines exactly the input faces
- * whose witnesses it removes or changes (the local update of the paper). Rejection is always safe, so
- * the bound never depends on sampling.
+ * whose witnesses it removes or changes (the local update of the paper), and an input face with many
+ * witnesses only near the faces it replaces: farther than the face's old bound from them, the old
+ * witnesses still hold. Rejection is always safe, so the bound never depends on sampling.
  *
  * Termination. Every batch of a loop settles its first queue entry (its decision is always kept);
  * the other entries of a batch go back as they were (set aside, or to be decided again), and new
