@@ -384,14 +384,17 @@ inline bool segmentNearTriangle(
     segmentSegmentDistance(p, q, c, a) <= tol;
 }
 
-/// True if triangles t and u meet anywhere but at the corners they share (corners at the same
-/// position are shared): they cross (trianglesCross(), with its margin eps), touch, overlap in one
-/// plane, or come closer than tol. Two shared corners (neighbours across an edge) are left to the
-/// fold-over test: false. With one shared corner s they meet elsewhere exactly where the edge of
-/// one opposite s comes to the other (their intersection is convex and holds s; its far end lies on
-/// such an edge). With none, a contact that is not a crossing puts a corner of one on the other's
-/// plane, so only then are the edges' distances computed.
-inline bool trianglesMeet(const Vec3 t[3], const Vec3 u[3], double eps, double tol)
+/// True if triangles t and u meet anywhere but at the corners they share: they cross
+/// (trianglesCross(), with its margin eps), touch, overlap in one plane or come closer than tol.
+/// `sharedIds`: how many corners the caller knows to be one mesh vertex (or copies of one); -1
+/// takes corners at the same position as shared. Corners at the same position beyond those touch:
+/// true. Two shared corners (neighbours across an edge) are left to the fold-over test: false.
+/// With one shared corner s they meet elsewhere exactly where the edge of one opposite s comes to
+/// the other (their intersection is convex and holds s; its far end lies on such an edge). With
+/// none, the edges' distances are computed only where they can be below tol: where a corner of one
+/// lies within tol (or eps) of the other's plane, or where each has an edge across the other's
+/// plane (two skew edges passing close).
+inline bool trianglesMeet(const Vec3 t[3], const Vec3 u[3], double eps, double tol, int sharedIds = -1)
 {
   int shared = 0, st = 0, su = 0;
   for (int i = 0; i < 3; ++i)
@@ -402,6 +405,8 @@ inline bool trianglesMeet(const Vec3 t[3], const Vec3 u[3], double eps, double t
         st = i;
         su = j;
       }
+  if (sharedIds >= 0 && shared > sharedIds)
+    return true; // (a corner on a corner of the other that is not the same vertex)
   if (shared >= 2)
     return false;
   if (shared == 1)
@@ -415,14 +420,23 @@ inline bool trianglesMeet(const Vec3 t[3], const Vec3 u[3], double eps, double t
   if (trianglesCross(t, u, eps))
     return true;
   const Vec3 nt = (t[1] - t[0]).cross(t[2] - t[0]), nu = (u[1] - u[0]).cross(u[2] - u[0]);
-  const double lt = tol * tol * nt.squaredNorm(), lu = tol * tol * nu.squaredNorm();
-  bool onPlane = false;
-  for (int k = 0; k < 3 && !onPlane; ++k)
+  const double lt = std::max(tol * tol * nt.squaredNorm(), eps * eps),
+               lu = std::max(tol * tol * nu.squaredNorm(), eps * eps);
+  bool onPlane = false, tAcross = false, uAcross = false;
+  double a[3], b[3];
+  for (int k = 0; k < 3; ++k)
   {
-    const double a = nu.dot(t[k] - u[0]), b = nt.dot(u[k] - t[0]);
-    onPlane = a * a <= lu || b * b <= lt;
+    a[k] = nu.dot(t[k] - u[0]); // (t's corners against u's plane)
+    b[k] = nt.dot(u[k] - t[0]);
+    onPlane = onPlane || a[k] * a[k] <= lu || b[k] * b[k] <= lt;
   }
-  if (!onPlane)
+  for (int k = 0; k < 3; ++k)
+  {
+    const int l = (k + 1) % 3;
+    tAcross = tAcross || (a[k] > 0 && a[l] < 0) || (a[k] < 0 && a[l] > 0);
+    uAcross = uAcross || (b[k] > 0 && b[l] < 0) || (b[k] < 0 && b[l] > 0);
+  }
+  if (!onPlane && !(tAcross && uAcross))
     return false;
   for (int k = 0; k < 3; ++k)
     if (segmentNearTriangle(t[k], t[(k + 1) % 3], u[0], u[1], u[2], tol) ||

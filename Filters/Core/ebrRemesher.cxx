@@ -662,8 +662,19 @@ private:
   void gridRemove(int f);
   struct CrossScratch;
   bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
-  bool crossedBefore(const Proposal& p, int g, double eps, double tol) const;
-  bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol) const;
+  bool crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const;
+  bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const;
+  // How many corners of two faces are one vertex, or copies of one on a seam (trianglesMeet()'s
+  // sharedIds): corners that only coincide in position are not shared, they touch.
+  template <class A, class B>
+  int sharedCorners(const A& a, const B& b) const
+  {
+    int n = 0;
+    for (int u : a)
+      for (int w : b)
+        n += M.sameSurfaceVertex(u, w) ? 1 : 0;
+    return n;
+  }
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
   // line of its own, as the other tasks' scratch)
   struct alignas(64) CrossScratch
@@ -2026,9 +2037,11 @@ void Remesher::gridRemove(int f)
   GridKeys[f].clear();
 }
 
-// True if one of the faces a proposal replaces already crosses face g: the crossing is then the
-// input's own (an input that intersects itself), not one the operator makes.
-bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol) const
+// True if one of the faces a proposal replaces already crosses face g (`proper`: the new triangle
+// crosses g) or meets it (else: the new triangle only touches g, or comes within tol): the
+// intersection is then the input's own (an input that intersects itself), not one the operator
+// makes. (A contact before does not allow a crossing after.)
+bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const
 {
   auto gv = M.faceVertices(g);
   const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
@@ -2036,7 +2049,7 @@ bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol) c
   {
     auto fv = M.faceVertices(f);
     const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-    if (trianglesMeet(tp, up, eps, tol))
+    if (proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv)))
       return true;
   }
   return false;
@@ -2080,7 +2093,7 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
   {
     const auto& t = p.Tris[i];
     const auto& G = x.Tri[i];
-    gridCells(G.P[0], G.P[1], G.P[2], x.Keys);
+    gridCells(G.Lo, G.Hi, G.Hi, x.Keys); // (the box grown by the contact tolerance)
     ++x.TestStampNow;
     if (static_cast<int>(x.TestStamp.size()) < M.faceCapacity())
       x.TestStamp.resize(M.faceCapacity(), 0);
@@ -2098,13 +2111,11 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
         const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
         if (!meet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
           continue; // boxes apart
-        int shared = 0;
-        for (int a : gv)
-          for (int b : t.V)
-            shared += a == b ? 1 : 0;
+        const int shared = sharedCorners(gv, t.V);
         if (shared >= 2)
           continue;
-        if (trianglesMeet(G.P, up, G.Eps, G.Tol) && !crossedBefore(p, g, G.Eps, G.Tol))
+        if (trianglesMeet(G.P, up, G.Eps, G.Tol, shared) &&
+          !crossedBefore(p, g, G.Eps, G.Tol, trianglesCross(G.P, up, G.Eps)))
           return true;
       }
     }
@@ -2128,15 +2139,13 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
       if (!ij && !ji)
         continue;
       const auto& u = p.Tris[j];
-      int sharedIds = 0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          sharedIds += t.V[a] == u.V[b] ? 1 : 0;
-      if (sharedIds >= 2)
+      const int shared = sharedCorners(t.V, u.V);
+      if (shared >= 2)
         continue; // neighbours across an edge: the fold-over test's
       // (with the centre shared, trianglesMeet() tests the rims, what ij and ji pruned for)
-      if (trianglesMeet(G.P, H.P, G.Eps, std::max(G.Tol, H.Tol)) &&
-        !oldPairCrossed(p, i, j, G.Eps, std::max(G.Tol, H.Tol)))
+      const double tol = std::max(G.Tol, H.Tol);
+      if (trianglesMeet(G.P, H.P, G.Eps, tol, shared) &&
+        !oldPairCrossed(p, i, j, G.Eps, tol, trianglesCross(G.P, H.P, G.Eps)))
         return true;
     }
   }
@@ -2144,9 +2153,10 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
 }
 
 // True if the faces that new triangles i and j replace (the same ids: a collapse or a relocation
-// keeps each surviving face's id) crossed each other already: the crossing is then the input's own
-// (an input that intersects itself within one star), as crossedBefore() allows for other faces.
-bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol) const
+// keeps each surviving face's id) crossed each other already (`proper`), or met: the intersection
+// is then the input's own (an input that intersects itself within one star), as crossedBefore()
+// allows for other faces.
+bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const
 {
   const int fi = p.Tris[i].Id, fj = p.Tris[j].Id;
   auto replaced = [&](int f) {
@@ -2158,7 +2168,7 @@ bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, doubl
   auto fv = M.faceVertices(fi), gv = M.faceVertices(fj);
   const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
   const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-  return trianglesMeet(tp, up, eps, tol);
+  return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
 }
 
 // Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.

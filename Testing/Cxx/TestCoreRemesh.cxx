@@ -1116,6 +1116,24 @@ TEST_CASE(FacesThatTouchOrOverlapMeet)
   CHECK(!ebr::trianglesMeet(t, far, eps, tol));
   CHECK(!ebr::trianglesMeet(t, near, eps, tol));
   CHECK(ebr::trianglesMeet(t, nearer, eps, tol));
+  // (a second reader's cases) two skew edges passing within tol, every corner far from the other
+  // plane: they meet; 1e-6 apart they do not
+  for (double h : { 1e-10 * std::sqrt(2.0), 1e-6 })
+  {
+    const Vec3 a1[3] = { Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0) };
+    const Vec3 b1[3] = { Vec3(0, -1, h + 1), Vec3(0, 1, h - 1), Vec3(2, 0, h + 2) };
+    CHECK(ebr::trianglesMeet(a1, b1, eps, tol) == (h < 1e-9));
+  }
+  // a corner through a sliver: 1e-7 deep, within eps of the sliver's plane in orient3d units
+  // (|n| = 1e-6), and no edge of the sliver through the other face
+  const Vec3 sliver[3] = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1e-6, 0) };
+  const Vec3 spike[3] = { Vec3(0.5, 5e-7, -1e-7), Vec3(0.4, 5e-7, 1), Vec3(0.6, 5e-7, 1) };
+  CHECK(!ebr::trianglesCross(spike, sliver, eps) && !ebr::trianglesCross(sliver, spike, eps));
+  CHECK(ebr::trianglesMeet(spike, sliver, eps, tol));
+  // a corner on a corner of another face that is not the same vertex touches it
+  const Vec3 onCorner[3] = { Vec3(1, 0, 0), Vec3(2, 0, 1), Vec3(2, 1, 1) };
+  CHECK(ebr::trianglesMeet(t, onCorner, eps, tol, 0));
+  CHECK(!ebr::trianglesMeet(t, onCorner, eps, tol, 1));
   // the segment distance against its definition on a few pairs
   CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 1), Vec3(0.5, 1, 1)) - 1) < 1e-15);
   CHECK(std::abs(ebr::segmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1, 0), Vec3(3, 1, 0)) - std::sqrt(2.0)) < 1e-15);
