@@ -105,7 +105,10 @@
  *
  * @warning The minimum angle is a goal, the error bound is a guarantee. Where the angle cannot be
  * reached within the bound and the caps, the filter stops cleanly, warns, and the `MinimumAngle` array
- * shows the cells that fall short; GetReachedMinimumAngle() tells.
+ * shows the cells that fall short; GetReachedMinimumAngle() tells. It never ends below the smallest
+ * angle the angle pass started from: where its splits would leave a smaller one (a tiny bound, with
+ * which nothing else can be certified), the output is the mesh the pass started from (after the
+ * simplification), with a warning.
  *
  * @warning Interpolated point data is that of the input at the closest point: normals carried this
  * way describe the input, not the remeshed triangles, and are not renormalised.

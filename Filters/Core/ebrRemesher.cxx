@@ -3894,6 +3894,31 @@ bool Remesher::run()
     simplify();
   }
   lap("simplify");
+  // What the angle pass starts from, to return if it ends below the smallest angle it started with
+  // (with a tiny bound the splits can leave smaller angles than they meant to remove: a
+  // tetrahedron at 45 degrees and delta 1e-9 went from 35.3 to 30 degrees, found by the fuzzer).
+  // The whole state extract() reads; small after the simplification.
+  struct Start
+  {
+    Mesh Mesh_;
+    std::vector<double> FErr_, InErr_;
+    std::vector<VInfo> VI_;
+    std::vector<std::vector<int>> InWit_;
+    double MinAngle = 180;
+  };
+  std::unique_ptr<Start> start;
+  if (!Aborted)
+  {
+    start = std::make_unique<Start>();
+    start->Mesh_ = M;
+    start->FErr_ = FErr;
+    start->InErr_ = InErr;
+    start->VI_ = VI;
+    start->InWit_ = InWit;
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f))
+        start->MinAngle = std::min(start->MinAngle, faceMinAngle(f));
+  }
   if (!Aborted)
   {
     ProgressLo = 0.4;
@@ -3935,6 +3960,21 @@ bool Remesher::run()
       Res = before;
       S.aborted = Aborted; // an abort during the escalation is still reported (found by the fuzzer)
     }
+  }
+  if (start && !Aborted && !S.reachedMinAngle && S.outputMinAngle < start->MinAngle - 1e-9)
+  {
+    std::ostringstream w;
+    w << "the angle pass ended at " << S.outputMinAngle << " degrees, below the " << start->MinAngle
+      << " it started from: the output is the mesh it started from";
+    M = std::move(start->Mesh_);
+    FErr = std::move(start->FErr_);
+    InErr = std::move(start->InErr_);
+    VI = std::move(start->VI_);
+    InWit = std::move(start->InWit_);
+    S.facesBelowMinAngle = 0;
+    extract();
+    S.keptStart = true;
+    Res.warnings.push_back(w.str());
   }
   if (S.hitVertexCap)
     Res.warnings.push_back("the vertex cap stopped some splits (Options::maxVertices)");

@@ -188,6 +188,9 @@ struct Stats
   bool hitRefinementDepth = false; ///< a split was refused: too many generations of splits at one place (6, up to 14 after escalation)
   bool hitPrecisionLimit = false;  ///< a split was refused: its midpoint rounds by more than 1e-6 delta (coordinates far from the origin)
   bool hitTreatmentCap = false;    ///< a face was left after 16 treatments that did not last
+  /// The angle pass ended below the smallest angle it started from (theta not reached): the output
+  /// is the mesh it started from (after the simplification, if any), not the one it ended with.
+  bool keptStart = false;
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
   double seconds = 0;

@@ -937,6 +937,34 @@ TEST_CASE(LargeInputFacesAreBoundedAgainOnlyNearTheChange)
   CHECK_MSG(c.R.triangles.size() > 20, std::to_string(c.R.triangles.size()) + " faces");
 }
 
+TEST_CASE(AnglePassNeverEndsBelowWhereItStarted)
+{
+  // A stretched tetrahedron (smallest angle 44.6 degrees) at 45 degrees within 1e-9 of the
+  // diagonal: no collapse, flip or relocation can be certified that close, and the splits leave
+  // smaller angles than they were meant to remove (a fuzz input like it went from 35.3 to 30
+  // degrees). The filter then returns the mesh the angle pass started from, and says so.
+  Soup s = tetrahedron();
+  s.P[0] = Vec3(1.6, 1.6, 1.6);
+  const double in = minAngleOf(s.P, s.T);
+  CHECK_MSG(in > 44 && in < 45, std::to_string(in));
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Options opt;
+  opt.minAngle = 45;
+  opt.maxError = 1e-9 * diagonal(s.P);
+  opt.maxVertices = 300;
+  const ebr::Result r = ebr::remesh(s.P, s.T, q, opt);
+  CHECK_MSG(r.ok, r.message);
+  CHECK(!r.stats.reachedMinAngle);
+  const double out = minAngleOf(r.points, r.triangles);
+  CHECK_MSG(out >= in - 1e-9, std::to_string(out) + " < " + std::to_string(in));
+  CHECK(r.stats.keptStart);
+  CHECK(r.triangles.size() == s.T.size());
+  bool said = false;
+  for (const auto& w : r.warnings)
+    said = said || w.find("the output is the mesh it started from") != std::string::npos;
+  CHECK(said);
+}
+
 TEST_CASE(SharpBoundaryCornerIsNotSplitForNothing)
 {
   // One triangle with a 5-degree corner: that corner is on the boundary and stays (within the bound),
