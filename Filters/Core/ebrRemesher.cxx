@@ -412,6 +412,14 @@ public:
   }
 
   bool run();
+  double meshMinAngle() const // (over the faces of M; 180 without faces)
+  {
+    double m = 180;
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f))
+        m = std::min(m, faceMinAngle(f));
+    return m;
+  }
   bool anyFaceBelowTheta() const
   {
     for (int f = 0; f < M.faceCapacity(); ++f)
@@ -477,7 +485,20 @@ private:
   double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
   double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }
   struct OpScratch;
-  struct Box;
+  // An axis-aligned box, closed: two boxes that share a point meet.
+  struct Box
+  {
+    Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
+    void add(const Vec3& p)
+    {
+      Lo = Lo.cwiseMin(p);
+      Hi = Hi.cwiseMax(p);
+    }
+    bool meets(const Box& o) const
+    {
+      return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
+    }
+  };
   /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
   /// place of the remesh the decision looked at beyond the proposal's own faces.
   bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
@@ -577,13 +598,13 @@ private:
   // when two decide at once, since each lane's rows are kept under it.
   std::atomic<int> VRowCounter{ 0 };
   /// `vrow`: with sharedRows, the certify() call's stamp of its rows (OpScratch::VRow).
-  /// `keep` (if given): the box [keep[0], keep[1]] of the faces a proposal replaces, where face t's
+  /// `keep` (if given): the box of the faces a proposal replaces, where face t's
   /// old certificate (InErr[t], InWit[t]) held before it. A piece farther than InErr[t] from that
   /// box keeps its old bound unrefined (a kept piece) and `*kept` is set: the caller must then add
   /// t's old witnesses that stay (see certifyInputFace()).
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
     std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0,
-    const Vec3* keep = nullptr, bool* kept = nullptr);
+    const Box* keep = nullptr, bool* kept = nullptr);
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   /// `hint2`, `hint3`: more faces to start from (or Invalid); `found` (if given): the face the
@@ -663,6 +684,15 @@ private:
   struct CrossScratch;
   bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
   bool crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const;
+  // Whether faces f and g of the remesh cross (`proper`: trianglesCross()) or meet
+  // (trianglesMeet()): the test of crossedBefore() and oldPairCrossed().
+  bool facesMet(int f, int g, double eps, double tol, bool proper) const
+  {
+    auto fv = M.faceVertices(f), gv = M.faceVertices(g);
+    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
+    const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+    return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
+  }
   bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const;
   // How many corners of two faces are one vertex, or copies of one on a seam (trianglesMeet()'s
   // sharedIds): corners that only coincide in position are not shared, they touch.
@@ -711,7 +741,7 @@ private:
     // around the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
     std::vector<Cand> CertAll;
     size_t CertBaseSize = 0;
-    Vec3 OldBox[2]; // prepareInputFaces(): the box of the faces the proposal replaces
+    Box OldBox; // prepareInputFaces(): the box of the faces the proposal replaces
     int VRow = 0; // this call's distance-row stamp (VRowCounter)
     CrossScratch Cross;
     std::vector<int> TmpFaces, Ring;
@@ -744,20 +774,6 @@ private:
       t += x.PhaseSec[k];
     return t;
   }
-  // An axis-aligned box, closed: two boxes that share a point meet.
-  struct Box
-  {
-    Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
-    void add(const Vec3& p)
-    {
-      Lo = Lo.cwiseMin(p);
-      Hi = Hi.cwiseMax(p);
-    }
-    bool meets(const Box& o) const
-    {
-      return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
-    }
-  };
   void addFace(Box& b, int f) const
   {
     for (int v : M.faceVertices(f))
@@ -1143,10 +1159,7 @@ bool Remesher::setUp()
     x.fit(M.faceCapacity(), M.vertexCapacity(), nt);
   GridKeys.assign(M.faceCapacity(), {});
   gridRebuild();
-  double mn = 180;
-  for (int f = 0; f < M.faceCapacity(); ++f)
-    mn = std::min(mn, faceMinAngle(f));
-  S.inputMinAngle = nt > 0 ? mn : 0;
+  S.inputMinAngle = nt > 0 ? meshMinAngle() : 0;
   MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * S.inputVertices + 1000;
   MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;
   return true;
@@ -1604,7 +1617,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
 // input face under hundreds of small remesh faces was measured at 2 million entries per
 // certificate).
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
-  std::vector<int>& witnesses, int lane, bool sharedRows, int vrow, const Vec3* keep, bool* kept)
+  std::vector<int>& witnesses, int lane, bool sharedRows, int vrow, const Box* keep, bool* kept)
 {
   Scratch& s = Sc[lane];
   const int nc = static_cast<int>(cands.size());
@@ -1688,8 +1701,8 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
       const double lo = std::min({ q[0][a], q[1][a], q[2][a] });
       const double hi = std::max({ q[0][a], q[1][a], q[2][a] });
       const double slack = keepR +
-        1e-12 * (std::abs(lo) + std::abs(hi) + std::abs(keep[0][a]) + std::abs(keep[1][a]));
-      if (lo - keep[1][a] > slack || keep[0][a] - hi > slack)
+        1e-12 * (std::abs(lo) + std::abs(hi) + std::abs(keep->Lo[a]) + std::abs(keep->Hi[a]));
+      if (lo - keep->Hi[a] > slack || keep->Lo[a] - hi > slack)
         return true;
     }
     return false;
@@ -2043,15 +2056,9 @@ void Remesher::gridRemove(int f)
 // makes. (A contact before does not allow a crossing after.)
 bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const
 {
-  auto gv = M.faceVertices(g);
-  const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
   for (int f : p.OldFaces)
-  {
-    auto fv = M.faceVertices(f);
-    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-    if (proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv)))
+    if (facesMet(f, g, eps, tol, proper))
       return true;
-  }
   return false;
 }
 
@@ -2163,12 +2170,7 @@ bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, doubl
     return f >= 0 && f < M.faceCapacity() && !M.isDeletedFace(f) &&
       std::find(p.OldFaces.begin(), p.OldFaces.end(), f) != p.OldFaces.end();
   };
-  if (!replaced(fi) || !replaced(fj))
-    return false;
-  auto fv = M.faceVertices(fi), gv = M.faceVertices(fj);
-  const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-  const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
-  return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
+  return replaced(fi) && replaced(fj) && facesMet(fi, fj, eps, tol, proper);
 }
 
 // Appends the faces around v not stamped `stamp` yet (and stamps them) as certificate candidates.
@@ -2401,16 +2403,11 @@ void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x
   }
   ++x.FaceStampNow;
   x.RingStamp = x.FaceStampNow;
-  x.OldBox[0] = Vec3::Constant(Inf);
-  x.OldBox[1] = Vec3::Constant(-Inf);
+  x.OldBox = Box();
   for (int f : p.OldFaces)
   {
     x.FaceStamp[f] = x.RingStamp;
-    for (int v : M.faceVertices(f))
-    {
-      x.OldBox[0] = x.OldBox[0].cwiseMin(M.position(v));
-      x.OldBox[1] = x.OldBox[1].cwiseMax(M.position(v));
-    }
+    addFace(x.OldBox, f);
   }
   for (const auto& t : p.Tris)
     for (int v : t.V)
@@ -2485,7 +2482,7 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
   const bool local = InWit[t].size() >= LocalWitnesses;
   bool kept = false;
   const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow,
-    local ? x.OldBox : nullptr, &kept);
+    local ? &x.OldBox : nullptr, &kept);
   c.AffectedBound[i] = b;
   if (b <= Delta && kept)
   {
@@ -3915,9 +3912,7 @@ bool Remesher::run()
     start->InErr_ = InErr;
     start->VI_ = VI;
     start->InWit_ = InWit;
-    for (int f = 0; f < M.faceCapacity(); ++f)
-      if (!M.isDeletedFace(f))
-        start->MinAngle = std::min(start->MinAngle, faceMinAngle(f));
+    start->MinAngle = meshMinAngle();
   }
   if (!Aborted)
   {
