@@ -1,4 +1,14 @@
 add_executable(ebremesh ebremesh.cxx)
 target_link_libraries(ebremesh PRIVATE ErrorBoundedRemesh::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
 install(TARGETS ebremesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# STL and OBJ: a module that ebremesh loads (dlopen) only for those files, so that the other
+# formats' runs do not load VTK's IOGeometry and its 14 libraries (ebremeshGeometryIO.cxx). It sits
+# beside the project's library, where the tool's run path looks.
+add_library(ebremeshGeometryIO MODULE ebremeshGeometryIO.cxx)
+target_link_libraries(ebremeshGeometryIO PRIVATE VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::IOGeometry)
+set_target_properties(ebremeshGeometryIO PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+add_dependencies(ebremesh ebremeshGeometryIO)
+install(TARGETS ebremeshGeometryIO LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -17,15 +17,11 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkOBJWriter.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkPolyDataWriter.h"
-#include "vtkSTLReader.h"
-#include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -34,6 +30,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -112,6 +109,45 @@ double fieldValue(vtkPolyData* pd, const char* name)
 {
   vtkDataArray* a = pd->GetFieldData()->GetArray(name);
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : std::nan("");
+}
+
+// The maker of STL/OBJ readers and writers, from the module ebremeshGeometryIO
+// (Applications/ebremeshGeometryIO.cxx), loaded on first use: the other formats' runs do not load
+// VTK's IOGeometry. The module sits beside the project's library, which the tool's run path finds
+// (build tree and install tree alike). Null, with `why`, where it cannot be loaded.
+using GeometryIOMaker = vtkAlgorithm* (*)(const char*, const char*, vtkPolyData*);
+GeometryIOMaker geometryModule(std::string& why)
+{
+  static GeometryIOMaker make = nullptr;
+  if (!make)
+  {
+    // (never closed: the algorithms' code lives there until the process ends)
+    void* module = dlopen("libebremeshGeometryIO.so", RTLD_NOW | RTLD_LOCAL);
+    if (module)
+      make = reinterpret_cast<GeometryIOMaker>(dlsym(module, "ebremeshGeometryIO"));
+    if (!make)
+    {
+      const char* e = dlerror();
+      why = std::string("cannot load the STL/OBJ support module libebremeshGeometryIO.so (") +
+        (e ? e : "no symbol ebremeshGeometryIO") + "); it is installed beside the library "
+        "libvtkErrorBoundedRemeshFilters.so";
+    }
+  }
+  return make;
+}
+
+// A reader (input null) or writer of `path` for .stl or .obj; null, with `why`, where it fails.
+vtkSmartPointer<vtkAlgorithm> geometryIO(
+  const std::string& ext, const std::string& path, vtkPolyData* input, std::string& why)
+{
+  vtkSmartPointer<vtkAlgorithm> a;
+  if (GeometryIOMaker make = geometryModule(why))
+  {
+    a.TakeReference(make(ext.c_str(), path.c_str(), input));
+    if (!a)
+      why = "no STL/OBJ " + std::string(input ? "writer" : "reader") + " for ." + ext;
+  }
+  return a;
 }
 } // namespace
 
@@ -220,6 +256,13 @@ int main(int argc, char* argv[])
     std::cerr << "ebremesh: cannot open " << inPath << "\n";
     return 1;
   }
+  // (an output that could not be written is found before the remeshing, not after it)
+  std::string why;
+  if ((outExt == "stl" || outExt == "obj") && !geometryModule(why))
+  {
+    std::cerr << "ebremesh: cannot write " << outPath << ": " << why << "\n";
+    return 1;
+  }
 
   // ---- read
   vtkSmartPointer<vtkAlgorithm> reader;
@@ -241,19 +284,14 @@ int main(int argc, char* argv[])
     r->SetFileName(inPath.c_str());
     reader = r;
   }
-  else if (inExt == "stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(inPath.c_str());
-    // STL stores every triangle with its own points; the filter welds them (--keep-duplicate-points)
-    r->MergingOff();
-    reader = r;
-  }
   else
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(inPath.c_str());
-    reader = r;
+    reader = geometryIO(inExt, inPath, nullptr, why);
+    if (!reader)
+    {
+      std::cerr << "ebremesh: cannot read " << inPath << ": " << why << "\n";
+      return 1;
+    }
   }
   MessageLog readLog;
   readLog.watch(reader);
@@ -326,20 +364,14 @@ int main(int argc, char* argv[])
     w->SetInputData(output);
     writer = w;
   }
-  else if (outExt == "stl")
-  {
-    auto w = vtkSmartPointer<vtkSTLWriter>::New();
-    w->SetFileName(outPath.c_str());
-    w->SetFileTypeToBinary();
-    w->SetInputData(output);
-    writer = w;
-  }
   else
   {
-    auto w = vtkSmartPointer<vtkOBJWriter>::New();
-    w->SetFileName(outPath.c_str());
-    w->SetInputData(output);
-    writer = w;
+    writer = geometryIO(outExt, outPath, output, why);
+    if (!writer)
+    {
+      std::cerr << "ebremesh: cannot write " << outPath << ": " << why << "\n";
+      return 1;
+    }
   }
   MessageLog writeLog;
   writeLog.watch(writer);

@@ -40,6 +40,10 @@ set_tests_properties(ebr.packaging.python.install PROPERTIES
 # the installed tool finds the installed library (RUNPATH), without LD_LIBRARY_PATH
 add_test(NAME ebr.packaging.ebremesh.install COMMAND "${ebr_prefix}/${CMAKE_INSTALL_BINDIR}/ebremesh" --help)
 set_tests_properties(ebr.packaging.ebremesh.install PROPERTIES FIXTURES_REQUIRED ebr_installed TIMEOUT 60)
+# ... and its STL/OBJ module (loaded on first use, from beside the library): a shipped mesh to .obj
+add_test(NAME ebr.packaging.ebremesh.install.obj COMMAND "${ebr_prefix}/${CMAKE_INSTALL_BINDIR}/ebremesh"
+  "${ebr_src}/Testing/Data/hemisphere.vtp" "${CMAKE_CURRENT_BINARY_DIR}/installed-tool.obj" --quiet)
+set_tests_properties(ebr.packaging.ebremesh.install.obj PROPERTIES FIXTURES_REQUIRED ebr_installed TIMEOUT 120)
 
 # (c) Examples/Cxx: configure, build (-j1) and run a C++ app with find_package(ErrorBoundedRemesh)
 add_test(NAME ebr.packaging.example.cxx

@@ -11,6 +11,7 @@ set(expected
   "${INCLUDEDIR}/ErrorBoundedRemesh/vtkErrorBoundedRemesh.h"
   "${INCLUDEDIR}/ErrorBoundedRemesh/vtkErrorBoundedRemeshFiltersModule.h"
   "${BINDIR}/ebremesh"
+  "${LIBDIR}/libebremeshGeometryIO.so"
   "${LIBDIR}/cmake/ErrorBoundedRemesh/ErrorBoundedRemeshConfig.cmake"
   "${LIBDIR}/cmake/ErrorBoundedRemesh/ErrorBoundedRemeshConfigVersion.cmake"
   "${LIBDIR}/cmake/ErrorBoundedRemesh/ErrorBoundedRemesh-targets.cmake"
