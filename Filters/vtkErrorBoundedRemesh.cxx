@@ -52,7 +52,8 @@ vtkStandardNewMacro(vtkErrorBoundedRemesh);
 namespace
 {
 // Closest points on the input triangles through one vtkStaticCellLocator. A radius search around the
-// bound is tried first (cheap); past it, the global search.
+// bound is tried first (cheap); past it, the global search. The locator is built by prepare(), which
+// the core runs beside the building of its own structures (14 ms of the elephant's 12k triangles).
 class LocatorQuery : public ebr::ClosestPointQuery
 {
 public:
@@ -90,7 +91,15 @@ public:
       this->Locator->AutomaticOff();
       this->Locator->SetDivisions(div);
     }
-    this->Locator->BuildLocator();
+  }
+  /// Builds the locator (once). The core calls it beside the building of its own structures.
+  void prepare() const override
+  {
+    if (!this->Built)
+    {
+      this->Locator->BuildLocator();
+      this->Built = true;
+    }
   }
   void closest(const ebr::Vec3& p, int& triangle, double& dist2) const override
   {
@@ -134,6 +143,7 @@ public:
   /// bound) finds them; the global search is the fallback.
   vtkIdType nearest(const double p[3], double cp[3]) const
   {
+    this->prepare(); // (after the core, on one thread: built already unless it stopped early)
     double x[3] = { p[0], p[1], p[2] }; // (the radius search takes a non-const point)
     vtkIdType cell = -1;
     int sub;
@@ -152,6 +162,7 @@ private:
   vtkNew<vtkGenericCell> Cell;
   vtkNew<vtkIdList> Ids;
   double Radius;
+  mutable bool Built = false;
 };
 
 void addFieldValue(vtkFieldData* fd, const char* name, double v)

@@ -1087,11 +1087,14 @@ bool Remesher::setUp()
   // the diagonal decide "within the bound" instead of "undecided".
   Delta = Opt.maxError * (1.0 - CertificationMargin);
   S.inputFaces = static_cast<int>(InT.size());
-  // The half-edge copy and the input's own structures do not depend on each other: two tasks.
+  // The half-edge copy, the input's own structures and the query's (a locator) do not depend on
+  // each other: three tasks, the longest first.
   Mesh::BuildReport rep;
-  Lanes->run(2, [&](int j, int) {
+  Lanes->run(3, [&](int j, int) {
     if (j == 0)
       rep = M.fromTriangles(InP, InT);
+    else if (j == 1)
+      Q.prepare();
     else
       indexInput();
     return true;

@@ -85,6 +85,10 @@ class ClosestPointQuery
 {
 public:
   virtual ~ClosestPointQuery() = default;
+  /// Builds what the queries need, if the implementation builds it late (a locator). remesh() calls
+  /// it once before its first query, on one of its threads while it builds its own structures of
+  /// the input, so the two are built side by side. The default does nothing.
+  virtual void prepare() const {}
   /// Closest point on the input to p: fills the input triangle id and the squared distance.
   virtual void closest(const Vec3& p, int& triangle, double& dist2) const = 0;
   /// Like closest(), but may stop early and return false when nothing lies within `radius`.

@@ -308,8 +308,12 @@ struct OneAtATimeQuery : ebr::ClosestPointQuery
     --Inside;
     return true;
   }
+  // (remesh() calls prepare() once, beside its own set-up, before any query)
+  void prepare() const override { ++Prepares; }
   void enter() const
   {
+    if (Prepares.load() == 0)
+      Unprepared = true;
     if (++Inside != 1)
       Overlaps = true;
     ++Calls;
@@ -319,8 +323,8 @@ struct OneAtATimeQuery : ebr::ClosestPointQuery
   const ebr::ClosestPointQuery& Q;
   const Soup& S;
   const std::thread::id Caller;
-  mutable std::atomic<int> Inside{ 0 }, Calls{ 0 }, FromHelpers{ 0 }, NearCalls{ 0 };
-  mutable std::atomic<bool> Overlaps{ false };
+  mutable std::atomic<int> Inside{ 0 }, Calls{ 0 }, FromHelpers{ 0 }, NearCalls{ 0 }, Prepares{ 0 };
+  mutable std::atomic<bool> Overlaps{ false }, Unprepared{ false };
 };
 
 TEST_CASE(ThreadsDoNotChangeTheResult)
@@ -342,6 +346,7 @@ TEST_CASE(ThreadsDoNotChangeTheResult)
     const auto& r = res.back();
     CHECK_MSG(r.ok, r.message);
     CHECK(!q.Overlaps);
+    CHECK(q.Prepares == 1 && !q.Unprepared);
     CHECK(q.Calls > 0 && q.NearCalls > 0);
     // (the helpers ran tasks: some of their bounds asked the query)
     if (threads == 1)
