@@ -2,6 +2,10 @@ add_executable(ebremesh ebremesh.cxx)
 target_link_libraries(ebremesh PRIVATE ErrorBoundedRemesh::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
 install(TARGETS ebremesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# (where ebremesh looks for its STL/OBJ module: the library directory, relative to its own; the
+# build tree has the install tree's layout)
+file(RELATIVE_PATH ebr_tool_to_libdir "/p/${CMAKE_INSTALL_BINDIR}" "/p/${CMAKE_INSTALL_LIBDIR}")
+target_compile_definitions(ebremesh PRIVATE EBR_TOOL_TO_LIBDIR="${ebr_tool_to_libdir}")
 
 # STL and OBJ: a module that ebremesh loads (dlopen) only for those files, so that the other
 # formats' runs do not load VTK's IOGeometry and its 14 libraries (ebremeshGeometryIO.cxx). It sits

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <dlfcn.h>
+#include <unistd.h>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -113,27 +114,46 @@ double fieldValue(vtkPolyData* pd, const char* name)
 
 // The maker of STL/OBJ readers and writers, from the module ebremeshGeometryIO
 // (Applications/ebremeshGeometryIO.cxx), loaded on first use: the other formats' runs do not load
-// VTK's IOGeometry. The module sits beside the project's library, which the tool's run path finds
-// (build tree and install tree alike). Null, with `why`, where it cannot be loaded.
+// VTK's IOGeometry. The module sits beside the project's library, at EBR_TOOL_TO_LIBDIR from the
+// tool's own directory in the build tree and the install tree alike; it is looked for there first
+// (an absolute path: under AddressSanitizer dlopen is called from the sanitizer's runtime, whose
+// run path is not the tool's), then by name (the run path, LD_LIBRARY_PATH). Null, with `why`,
+// where it cannot be loaded.
 using GeometryIOMaker = vtkAlgorithm* (*)(const char*, const char*, vtkPolyData*);
 GeometryIOMaker geometryModule(std::string& why)
 {
   static GeometryIOMaker make = nullptr;
-  if (!make)
+  if (make)
+    return make;
+  const std::string name = "libebremeshGeometryIO.so";
+  std::vector<std::string> paths;
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n > 0)
+  {
+    const std::string exe(self, static_cast<size_t>(n));
+    const size_t slash = exe.rfind('/');
+    if (slash != std::string::npos)
+      paths.push_back(exe.substr(0, slash + 1) + EBR_TOOL_TO_LIBDIR + "/" + name);
+  }
+  paths.push_back(name);
+  std::string errors;
+  for (const auto& path : paths)
   {
     // (never closed: the algorithms' code lives there until the process ends)
-    void* module = dlopen("libebremeshGeometryIO.so", RTLD_NOW | RTLD_LOCAL);
+    void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (module)
-      make = reinterpret_cast<GeometryIOMaker>(dlsym(module, "ebremeshGeometryIO"));
-    if (!make)
     {
-      const char* e = dlerror();
-      why = std::string("cannot load the STL/OBJ support module libebremeshGeometryIO.so (") +
-        (e ? e : "no symbol ebremeshGeometryIO") + "); it is installed beside the library "
-        "libvtkErrorBoundedRemeshFilters.so";
+      make = reinterpret_cast<GeometryIOMaker>(dlsym(module, "ebremeshGeometryIO"));
+      if (make)
+        return make;
     }
+    const char* e = dlerror();
+    errors += std::string(errors.empty() ? "" : "; ") + (e ? e : path + ": no symbol ebremeshGeometryIO");
   }
-  return make;
+  why = "cannot load the STL/OBJ support module " + name + " (" + errors +
+    "); it is installed beside the library libvtkErrorBoundedRemeshFilters.so";
+  return nullptr;
 }
 
 // A reader (input null) or writer of `path` for .stl or .obj; null, with `why`, where it fails.
