@@ -64,6 +64,16 @@ Mesh::BuildReport Mesh::fromTriangles(
 {
   *this = Mesh();
   BuildReport rep;
+  const int np = static_cast<int>(points.size());
+  for (const auto& t : trisIn)
+    for (int v : t)
+      if (v < 0 || v >= np)
+      {
+        rep.ok = false;
+        rep.message = "a triangle indexes a point that does not exist";
+        return rep;
+      }
+  // (the sorts below are counting sorts on a point id first: sortByLeadingKey)
 
   // 1. Drop faces that repeat a vertex; they carry no area and no manifold structure.
   std::vector<std::array<int, 3>> tris;
@@ -90,7 +100,7 @@ Mesh::BuildReport Mesh::fromTriangles(
       uses.push_back({ std::min(a, b), std::max(a, b), f, k });
     }
   }
-  std::sort(uses.begin(), uses.end());
+  sortByLeadingKey(uses, np, [](const EdgeUse& u) { return u.A; });
   // neighbour of (face, corner-edge) across that edge, or Invalid
   std::vector<int> across(3 * nf, Invalid);
   for (size_t i = 0; i < uses.size();)
@@ -189,7 +199,7 @@ Mesh::BuildReport Mesh::fromTriangles(
         int a = tris[f][k], b = tris[f][(k + 1) % 3];
         uses.push_back({ std::min(a, b), std::max(a, b), f, k });
       }
-    std::sort(uses.begin(), uses.end());
+    sortByLeadingKey(uses, np, [](const EdgeUse& u) { return u.A; });
     std::fill(across.begin(), across.end(), Invalid);
     for (size_t i = 0; i + 1 < uses.size(); ++i)
     {
@@ -240,7 +250,7 @@ Mesh::BuildReport Mesh::fromTriangles(
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k)
         vf.emplace_back(tris[f][k], fans.find(3 * f + k));
-    std::sort(vf.begin(), vf.end());
+    sortByLeadingKey(vf, np, [](const std::pair<int, int>& x) { return x.first; });
     vf.erase(std::unique(vf.begin(), vf.end()), vf.end());
     for (size_t i = 1; i < vf.size(); ++i)
     {
@@ -268,7 +278,7 @@ Mesh::BuildReport Mesh::fromTriangles(
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       vc.emplace_back(tris[f][k], copies.find(3 * f + k));
-  std::sort(vc.begin(), vc.end());
+  sortByLeadingKey(vc, np, [](const std::pair<int, int>& x) { return x.first; });
   vc.erase(std::unique(vc.begin(), vc.end()), vc.end());
   std::vector<int> cornerVertex(3 * nf);
   {
@@ -281,6 +291,20 @@ Mesh::BuildReport Mesh::fromTriangles(
           static_cast<int>(std::lower_bound(vc.begin(), vc.end(), key) - vc.begin());
       }
   }
+  // (the arrays at their final sizes at once: growing them by doubling copied them and touched
+  // about twice their memory, whose first touch is most of this function's time on a VM; the
+  // edges are at most 3 per face)
+  for (auto* a : { &VOut, &VOrig, &VCopy })
+    a->reserve(vc.size());
+  VPos.reserve(vc.size());
+  VDeleted.reserve(vc.size());
+  VLocked.reserve(vc.size());
+  for (auto* a : { &HTo, &HNext, &HPrev, &HFace })
+    a->reserve(6 * static_cast<size_t>(nf));
+  EDeleted.reserve(3 * static_cast<size_t>(nf));
+  FHalfedge.reserve(nf);
+  FVersion.reserve(nf);
+  FDeleted.reserve(nf);
   for (const auto& p : vc)
   {
     newVertex(points[p.first], p.first);
@@ -314,7 +338,7 @@ Mesh::BuildReport Mesh::fromTriangles(
         int a = cornerVertex[3 * f + k], b = cornerVertex[3 * f + (k + 1) % 3];
         und.push_back({ std::min(a, b), std::max(a, b), 3 * f + k });
       }
-    std::sort(und.begin(), und.end());
+    sortByLeadingKey(und, static_cast<int>(vc.size()), [](const std::array<int, 3>& x) { return x[0]; });
     std::vector<int> cornerHalfedge(3 * nf, Invalid);
     for (size_t i = 0; i < und.size();)
     {

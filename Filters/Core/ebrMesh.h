@@ -20,6 +20,7 @@
 #ifndef ebrMesh_h
 #define ebrMesh_h
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -30,6 +31,32 @@
 
 namespace ebr
 {
+/**
+ * Sorts v into the order std::sort gives it (operator<), for elements whose order compares
+ * key(e), an integer in [0, n), first: a counting sort on the key, then each key's run sorted on its
+ * own. The runs are a vertex's few corners or edges, so this is linear in practice where std::sort
+ * of the hundreds of thousands of edge uses of a large input was most of building the mesh.
+ */
+template <class T, class Key>
+void sortByLeadingKey(std::vector<T>& v, int n, Key key)
+{
+  std::vector<int> start(static_cast<size_t>(n) + 1, 0);
+  for (const T& e : v)
+    ++start[key(e) + 1];
+  for (int i = 0; i < n; ++i)
+    start[i + 1] += start[i];
+  std::vector<T> out(v.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const T& e : v)
+      out[fill[key(e)]++] = e;
+  }
+  for (int i = 0; i < n; ++i)
+    if (start[i + 1] - start[i] > 1)
+      std::sort(out.begin() + start[i], out.begin() + start[i + 1]);
+  v.swap(out);
+}
+
 using Vec3 = Eigen::Vector3d;
 constexpr int Invalid = -1;
 

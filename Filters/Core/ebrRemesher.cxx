@@ -1031,7 +1031,7 @@ void Remesher::indexInput()
         int a = InT[f][k], b = InT[f][(k + 1) % 3];
         uses.push_back({ std::min(a, b), std::max(a, b), f, k });
       }
-    std::sort(uses.begin(), uses.end());
+    sortByLeadingKey(uses, static_cast<int>(InP.size()), [](const std::array<int, 4>& u) { return u[0]; });
     for (size_t i = 0; i + 1 < uses.size(); ++i)
       if (uses[i][0] == uses[i + 1][0] && uses[i][1] == uses[i + 1][1])
       {

@@ -77,6 +77,40 @@ TEST_CASE(RejectsNonManifoldInput)
   CHECK(rep.message.find("non-manifold vertex") != std::string::npos);
 }
 
+TEST_CASE(RejectsTrianglesWithoutTheirPoints)
+{
+  Mesh m;
+  Soup s = tetrahedron();
+  for (int bad : { -1, static_cast<int>(s.P.size()) })
+  {
+    Soup b = s;
+    b.T[2][1] = bad;
+    auto rep = m.fromTriangles(b.P, b.T);
+    CHECK(!rep.ok);
+    CHECK(rep.message.find("does not exist") != std::string::npos);
+  }
+}
+
+TEST_CASE(SortByLeadingKeyIsStdSort)
+{
+  // the counting sort on the first component gives std::sort's order, duplicates included
+  std::vector<std::array<int, 3>> v;
+  unsigned r = 12345;
+  auto next = [&](int n) {
+    r = r * 1103515245u + 12345u;
+    return static_cast<int>((r >> 8) % static_cast<unsigned>(n));
+  };
+  for (int i = 0; i < 5000; ++i)
+    v.push_back({ next(97), next(13), next(5) });
+  auto a = v, b = v;
+  std::sort(a.begin(), a.end());
+  ebr::sortByLeadingKey(b, 97, [](const std::array<int, 3>& x) { return x[0]; });
+  CHECK(a == b);
+  std::vector<std::array<int, 3>> empty;
+  ebr::sortByLeadingKey(empty, 0, [](const std::array<int, 3>& x) { return x[0]; });
+  CHECK(empty.empty());
+}
+
 TEST_CASE(ReorientsInconsistentFaces)
 {
   Soup s = octahedron();
