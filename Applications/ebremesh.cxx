@@ -125,7 +125,7 @@ GeometryIOMaker geometryModule(std::string& why)
   static GeometryIOMaker make = nullptr;
   if (make)
     return make;
-  const std::string name = "libebremeshGeometryIO.so";
+  const std::string name = EBR_GEOMETRY_IO_NAME;
   std::vector<std::string> paths;
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);

@@ -40,6 +40,13 @@ namespace ebr
 template <class T, class Key>
 void sortByLeadingKey(std::vector<T>& v, int n, Key key)
 {
+  if (static_cast<size_t>(n) > 4 * v.size())
+  {
+    // (far more keys than entries, e.g. an input with many unused points: the buckets would cost
+    // more than they save)
+    std::sort(v.begin(), v.end());
+    return;
+  }
   std::vector<int> start(static_cast<size_t>(n) + 1, 0);
   for (const T& e : v)
     ++start[key(e) + 1];

@@ -106,6 +106,10 @@ TEST_CASE(SortByLeadingKeyIsStdSort)
   std::sort(a.begin(), a.end());
   ebr::sortByLeadingKey(b, 97, [](const std::array<int, 3>& x) { return x[0]; });
   CHECK(a == b);
+  // (with far more keys than entries it falls back to std::sort: the same order)
+  auto c = v;
+  ebr::sortByLeadingKey(c, 1000000, [](const std::array<int, 3>& x) { return x[0]; });
+  CHECK(a == c);
   std::vector<std::array<int, 3>> empty;
   ebr::sortByLeadingKey(empty, 0, [](const std::array<int, 3>& x) { return x[0]; });
   CHECK(empty.empty());

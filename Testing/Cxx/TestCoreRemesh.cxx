@@ -309,7 +309,11 @@ struct OneAtATimeQuery : ebr::ClosestPointQuery
     return true;
   }
   // (remesh() calls prepare() once, beside its own set-up, before any query)
-  void prepare() const override { ++Prepares; }
+  void prepare() const override
+  {
+    Q.prepare();
+    ++Prepares;
+  }
   void enter() const
   {
     if (Prepares.load() == 0)

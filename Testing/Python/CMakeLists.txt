@@ -40,10 +40,13 @@ set_tests_properties(ebr.packaging.python.install PROPERTIES
 # the installed tool finds the installed library (RUNPATH), without LD_LIBRARY_PATH
 add_test(NAME ebr.packaging.ebremesh.install COMMAND "${ebr_prefix}/${CMAKE_INSTALL_BINDIR}/ebremesh" --help)
 set_tests_properties(ebr.packaging.ebremesh.install PROPERTIES FIXTURES_REQUIRED ebr_installed TIMEOUT 60)
-# ... and its STL/OBJ module (loaded on first use, from beside the library): a shipped mesh to .obj
-add_test(NAME ebr.packaging.ebremesh.install.obj COMMAND "${ebr_prefix}/${CMAKE_INSTALL_BINDIR}/ebremesh"
-  "${ebr_src}/Testing/Data/hemisphere.vtp" "${CMAKE_CURRENT_BINARY_DIR}/installed-tool.obj" --quiet)
-set_tests_properties(ebr.packaging.ebremesh.install.obj PROPERTIES FIXTURES_REQUIRED ebr_installed TIMEOUT 120)
+# ... and its STL/OBJ module (loaded on first use, from beside the library; InstalledTool.cmake)
+add_test(NAME ebr.packaging.ebremesh.install.geometry_io
+  COMMAND "${CMAKE_COMMAND}" -DPREFIX=${ebr_prefix} -DBINDIR=${CMAKE_INSTALL_BINDIR}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DDATA=${ebr_src}/Testing/Data
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/installed-tool -P "${CMAKE_CURRENT_SOURCE_DIR}/InstalledTool.cmake")
+set_tests_properties(ebr.packaging.ebremesh.install.geometry_io PROPERTIES FIXTURES_REQUIRED ebr_installed
+  TIMEOUT 300)
 
 # (c) Examples/Cxx: configure, build (-j1) and run a C++ app with find_package(ErrorBoundedRemesh)
 add_test(NAME ebr.packaging.example.cxx
