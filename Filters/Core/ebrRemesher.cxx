@@ -3903,7 +3903,10 @@ bool Remesher::run()
     Mesh Mesh_;
     std::vector<double> FErr_, InErr_;
     std::vector<VInfo> VI_;
-    std::vector<std::vector<int>> InWit_;
+    // (the witness lists flat, one input face's after the other's: one copy of the data instead of
+    // an allocation per input face, which was most of the snapshot's time; rebuilt only to restore)
+    std::vector<size_t> WitStart_;
+    std::vector<int> Wit_;
     double MinAngle = 180;
   };
   std::unique_ptr<Start> start;
@@ -3914,7 +3917,17 @@ bool Remesher::run()
     start->FErr_ = FErr;
     start->InErr_ = InErr;
     start->VI_ = VI;
-    start->InWit_ = InWit;
+    size_t total = 0;
+    for (const auto& w : InWit)
+      total += w.size();
+    start->WitStart_.reserve(InWit.size() + 1);
+    start->Wit_.reserve(total);
+    for (const auto& w : InWit)
+    {
+      start->WitStart_.push_back(start->Wit_.size());
+      start->Wit_.insert(start->Wit_.end(), w.begin(), w.end());
+    }
+    start->WitStart_.push_back(start->Wit_.size());
     start->MinAngle = meshMinAngle();
   }
   if (!Aborted)
@@ -3968,7 +3981,9 @@ bool Remesher::run()
     FErr = std::move(start->FErr_);
     InErr = std::move(start->InErr_);
     VI = std::move(start->VI_);
-    InWit = std::move(start->InWit_);
+    InWit.assign(start->WitStart_.size() - 1, {});
+    for (size_t t = 0; t + 1 < start->WitStart_.size(); ++t)
+      InWit[t].assign(start->Wit_.begin() + start->WitStart_[t], start->Wit_.begin() + start->WitStart_[t + 1]);
     S.facesBelowMinAngle = 0;
     extract();
     S.keptStart = true;
