@@ -138,12 +138,11 @@ public:
       ids[static_cast<size_t>(i)] = static_cast<int>(this->Ids->GetId(i));
     return true;
   }
-  /// Closest point cp on the surface to x, and the triangle it lies on. Used for the output's
-  /// vertices and centroids, which are within the bound of the input: the radius search (4 x the
-  /// bound) finds them; the global search is the fallback.
+  /// Closest point cp on the surface to x, and the triangle it lies on (after prepare()). Used for
+  /// the output's vertices and centroids, which are within the bound of the input: the radius
+  /// search (4 x the bound) finds them; the global search is the fallback.
   vtkIdType nearest(const double p[3], double cp[3]) const
   {
-    this->prepare(); // (after the core, on one thread: built already unless it stopped early)
     double x[3] = { p[0], p[1], p[2] }; // (the radius search takes a non-const point)
     vtkIdType cell = -1;
     int sub;
@@ -739,6 +738,7 @@ int vtkErrorBoundedRemesh::RequestData(
   {
     vtkWarningMacro(<< withPropertyNames(w) << ".");
   }
+  query.prepare(); // (the output's closest points need the locator; the core built it, if it ran)
 
   // 5. output: points (centre added back), triangles, carried arrays, own arrays, summary
   const vtkIdType nOutPts = static_cast<vtkIdType>(res.points.size());

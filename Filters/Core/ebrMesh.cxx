@@ -291,17 +291,13 @@ Mesh::BuildReport Mesh::fromTriangles(
           static_cast<int>(std::lower_bound(vc.begin(), vc.end(), key) - vc.begin());
       }
   }
-  // (the arrays at their final sizes at once: growing them by doubling copied them and touched
-  // about twice their memory, whose first touch is most of this function's time on a VM; the
-  // edges are at most 3 per face)
+  // (the arrays at their final sizes at once, here and at the edges below: grown by doubling, they
+  // were copied and touched about twice their memory)
   for (auto* a : { &VOut, &VOrig, &VCopy })
     a->reserve(vc.size());
   VPos.reserve(vc.size());
   VDeleted.reserve(vc.size());
   VLocked.reserve(vc.size());
-  for (auto* a : { &HTo, &HNext, &HPrev, &HFace })
-    a->reserve(6 * static_cast<size_t>(nf));
-  EDeleted.reserve(3 * static_cast<size_t>(nf));
   FHalfedge.reserve(nf);
   FVersion.reserve(nf);
   FDeleted.reserve(nf);
@@ -339,6 +335,12 @@ Mesh::BuildReport Mesh::fromTriangles(
         und.push_back({ std::min(a, b), std::max(a, b), 3 * f + k });
       }
     sortByLeadingKey(und, static_cast<int>(vc.size()), [](const std::array<int, 3>& x) { return x[0]; });
+    size_t ne = 0;
+    for (size_t i = 0; i < und.size(); ++i)
+      ne += i == 0 || und[i][0] != und[i - 1][0] || und[i][1] != und[i - 1][1] ? 1 : 0;
+    for (auto* a : { &HTo, &HNext, &HPrev, &HFace })
+      a->reserve(2 * ne);
+    EDeleted.reserve(ne);
     std::vector<int> cornerHalfedge(3 * nf, Invalid);
     for (size_t i = 0; i < und.size();)
     {
