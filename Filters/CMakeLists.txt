@@ -1,12 +1,8 @@
 # The module of vtkErrorBoundedRemesh. The VTK-free core (Core/) is compiled into the same library;
 # its headers stay private. The same file serves the VTK build and the ParaView plugin build.
-set(ebr_core_sources
-  Core/ebrMesh.cxx
-  Core/ebrRemesher.cxx)
-set(ebr_core_headers
-  Core/ebrGeometry.h
-  Core/ebrMesh.h
-  Core/ebrRemesher.h)
+include("${CMAKE_CURRENT_SOURCE_DIR}/Core/CoreSources.cmake")
+list(TRANSFORM ebr_core_source_names PREPEND "Core/" OUTPUT_VARIABLE ebr_core_sources)
+list(TRANSFORM ebr_core_header_names PREPEND "Core/" OUTPUT_VARIABLE ebr_core_headers)
 
 vtk_module_add_module(ErrorBoundedRemesh::Filters
   CLASSES vtkErrorBoundedRemesh

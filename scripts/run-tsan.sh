@@ -16,7 +16,7 @@ build=${1:-"$here/build-tsan"}
 
 sh "$here/scripts/setup.sh" --packages-only
 mkdir -p "$build"
-core="$here/Filters/Core/ebrMesh.cxx $here/Filters/Core/ebrRemesher.cxx"
+core=$(echo "$here"/Filters/Core/*.cxx) # (every source of the VTK-free core)
 flags="-std=c++17 -O1 -g -ffp-contract=off -fsanitize=thread -I$here/Filters/Core -I/usr/include/eigen3 -pthread"
 echo "run-tsan: compiling in $build"
 # shellcheck disable=SC2086

@@ -1,7 +1,7 @@
 # ---- core unit tests (no VTK): the same sources the module compiles, linked on their own ----------
-add_library(ebr_core_for_tests STATIC
-  ${PROJECT_SOURCE_DIR}/Filters/Core/ebrMesh.cxx
-  ${PROJECT_SOURCE_DIR}/Filters/Core/ebrRemesher.cxx)
+include("${PROJECT_SOURCE_DIR}/Filters/Core/CoreSources.cmake")
+list(TRANSFORM ebr_core_source_names PREPEND "${ebr_core_dir}/" OUTPUT_VARIABLE ebr_core_test_sources)
+add_library(ebr_core_for_tests STATIC ${ebr_core_test_sources})
 target_include_directories(ebr_core_for_tests PUBLIC ${PROJECT_SOURCE_DIR}/Filters/Core)
 target_link_libraries(ebr_core_for_tests PUBLIC Eigen3::Eigen Threads::Threads)
 

@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Phase 3: the dynamic priority queue of small angles.
+#include "ebrDriver.h"
+
+
+namespace ebr
+{
+namespace detail
+{
+// ================================================================================================
+// Phase 3: the dynamic priority queue of small angles (paper, section 2). Stale entries (deleted face
+// or changed version) are skipped at pop; every face an operator changes or creates is pushed anew,
+// and so is the popped face if it survived unchanged (a split elsewhere). A face on which every
+// operator fails is dropped until an operator changes it; a face id is treated at most MaxTreatments
+// times by collapses, flips and relocations. Termination: splits are bounded by the vertex cap and
+// the generation limit, collapses by the vertices ever created, and every flip or relocation is a
+// treatment of some face id, of which there are finitely many (ids are created only by splits);
+// iterations are capped by MaxOps anyway.
+void Remesher::anglePass()
+{
+  struct Marking
+  {
+    bool& Flag;
+    explicit Marking(bool& f)
+      : Flag(f)
+    {
+      Flag = true;
+    }
+    ~Marking() { Flag = false; }
+  } marking(MarkChanges);
+  gridRebuild();
+  for (int f = 0; f < M.faceCapacity(); ++f)
+    pushFace(f);
+  const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
+  std::vector<int> before;
+  // A face taken from the queue: its entry, smallest angle, shortest edge (the halfedge opposite
+  // the smallest angle) and what its decision found (Kind: 0 nothing, 1 a collapse of H, 2 a flip
+  // of the edge of halfedge H, 3 a relocation of V).
+  struct Job
+  {
+    HeapEntry En;
+    double Alpha;
+    int H, Kind, FlipH, V;
+  };
+  Job jobs[Batch];
+  // The cheap operators of a face, in order (the decision of job i, in CB[i]): a collapse of the
+  // shortest edge, a flip of one of the two others (longest first), a relocation of a vertex of the
+  // short edge, then of the apex of the small angle.
+  auto decide = [&](int i, OpScratch& x) {
+    Job& j = jobs[i];
+    Decision& q = CB[i];
+    const bool track = i > 0;
+    j.Kind = 0;
+    if (queryCollapse(j.H, j.Alpha, false, x, q, track))
+    {
+      j.Kind = 1;
+      return true;
+    }
+    if (Opt.allowFlips)
+    {
+      int others[2], n = 0;
+      for (int h : M.faceHalfedges(M.face(j.H)))
+        if (h != j.H)
+          others[n++] = h;
+      const double l0 = (M.position(M.to(others[0])) - M.position(M.from(others[0]))).squaredNorm();
+      const double l1 = (M.position(M.to(others[1])) - M.position(M.from(others[1]))).squaredNorm();
+      if (l1 > l0)
+        std::swap(others[0], others[1]);
+      for (int h : others)
+        if (queryFlip(Mesh::edge(h), 1e-3, x, q, track))
+        {
+          j.Kind = 2;
+          j.FlipH = h;
+          return true;
+        }
+    }
+    for (int v : { M.from(j.H), M.to(j.H), M.to(M.next(j.H)) })
+      if (queryRelocation(v, 0.1, x, q, track))
+      {
+        j.Kind = 3;
+        j.V = v;
+        return true;
+      }
+    return false;
+  };
+  // Batches (Batches; else one face at a time): from the queue, the next faces below theta whose
+  // footprints (the boxes of their corners' two rings) are apart, at most Batch of them among
+  // Lookahead * Batch, are decided against the mesh as it is now (on every lane). Then, in the
+  // queue's order, a face is treated if nothing made before it in the batch changed what its
+  // decision read (the boxes, as in collapsePass()): its decided operator is made; where none was
+  // found, the boundary-corner test and the split run then, one at a time against the mesh as it
+  // is, recording what they change. A face whose decision is not kept goes back to the queue. The
+  // first face of a batch is always treated, so every batch is at least one iteration of the pass.
+  // Termination: every treatment is an iteration, capped by MaxOps (see above for why the pass
+  // ends before that).
+  while (!FaceHeap.empty())
+  {
+    int nw = 0, na = 0, looked = 0;
+    const int most = Batches ? Batch : 1;
+    while (nw < most && looked < Lookahead * most && !FaceHeap.empty())
+    {
+      const HeapEntry en = FaceHeap.top();
+      FaceHeap.pop();
+      const int f = en.Id;
+      if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
+        continue;
+      ++looked;
+      // A face that operators have already treated MaxTreatments times without getting it above
+      // theta is left as it is: other operators keep undoing the improvement (a cycle of
+      // relocation, split and collapse around it, seen on the bunny at 40 degrees). This bounds the
+      // work per face id.
+      if (static_cast<int>(Treated.size()) <= f)
+        Treated.resize(M.faceCapacity(), 0);
+      const double alpha = faceMinAngle(f);
+      if (Treated[f] >= MaxTreatments || alpha >= Theta)
+      {
+        S.hitTreatmentCap = S.hitTreatmentCap || Treated[f] >= MaxTreatments;
+        Queued[f] = -1;
+        continue;
+      }
+      const auto fv = M.faceVertices(f);
+      Box b;
+      if (Batches)
+      {
+        addTwoRings(fv[0], fv[1], Op[0], b);
+        addTwoRings(fv[2], Invalid, Op[0], b);
+        if (!apartFromBatch(b, nw))
+        {
+          Aside[na++] = en;
+          continue;
+        }
+      }
+      // the halfedge opposite the smallest angle is the face's shortest edge
+      int hmin = Invalid;
+      double lmin = Inf;
+      for (int h : M.faceHalfedges(f))
+      {
+        const double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
+        if (l < lmin)
+        {
+          lmin = l;
+          hmin = h;
+        }
+      }
+      CB[nw].Read = b;
+      jobs[nw++] = { en, alpha, hmin, 0, Invalid, Invalid };
+    }
+    for (int k = 0; k < na; ++k)
+      FaceHeap.push(Aside[k]);
+    if (nw == 0)
+      continue;
+    int decided[Batch] = {};
+    if (nw > 1)
+      ++BatchesRun;
+    decideAll(nw, decided, decide);
+    Wrote.clear();
+    for (int i = 0; i < nw; ++i)
+    {
+      Job& j = jobs[i];
+      const int f = j.En.Id;
+      if (M.isDeletedFace(f) || j.En.Stamp != M.faceVersion(f) || !stillHolds(i))
+      {
+        // decided again later, if it is still below theta (queued anew, unless an earlier
+        // treatment of the batch queued it already)
+        if (Queued[f] == j.En.Stamp)
+          Queued[f] = -1;
+        pushFace(f);
+        continue;
+      }
+      Queued[f] = -1;
+      if (i > 0)
+        ++LaterKept;
+      if (++S.iterations > MaxOps)
+      {
+        S.hitOperationCap = true;
+        return;
+      }
+      if ((S.iterations & 63) == 0 &&
+        !reportProgress(1.0 - std::min(1.0, static_cast<double>(FaceHeap.size()) / initial)))
+        return;
+      Wrote.emplace_back();
+      Box& wrote = Wrote.back();
+      const auto fv = M.faceVertices(f);
+      bool done = true, splitDone = false;
+      int touched[3] = { Invalid, Invalid, Invalid };
+      if (j.Kind == 1)
+      {
+        touched[0] = actCollapse(CB[i], &wrote);
+        ++S.collapses;
+      }
+      else if (j.Kind == 2)
+      {
+        touched[0] = M.from(j.FlipH);
+        touched[1] = M.to(j.FlipH);
+        actFlip(CB[i], &wrote);
+      }
+      else if (j.Kind == 3)
+      {
+        actRelocation(CB[i], &wrote);
+        ++S.relocations;
+        touched[0] = j.V;
+      }
+      else
+      {
+        // A boundary corner whose faces together span less than theta (a sharp corner of the
+        // input's boundary, which the bound keeps in place): no face there can reach theta, and
+        // splits would only add faces with smaller angles at it (seen on single input triangles
+        // with a needle corner, split up to the vertex cap). Collapses and relocations above may
+        // still move it.
+        const int apex = M.to(M.next(j.H));
+        if (M.isBoundaryVertex(apex) && M.nextCopy(apex) == apex) // (not a seam: only one side here)
+        {
+          M.vertexFaces(apex, before);
+          double total = 0;
+          for (int g : before)
+          {
+            const auto gv = M.faceVertices(g);
+            const int k = gv[0] == apex ? 0 : gv[1] == apex ? 1 : 2;
+            total += angleAt(M.position(gv[k]), M.position(gv[(k + 1) % 3]), M.position(gv[(k + 2) % 3]));
+          }
+          if (total < Theta)
+          {
+            ++S.failedFaces;
+            continue;
+          }
+        }
+        const int vcap = M.vertexCapacity();
+        Recording = &wrote; // (what the split and its flips and relocation change)
+        done = splitLongestSide(f, j.Alpha);
+        Recording = nullptr;
+        if (done)
+        {
+          splitDone = true;
+          // the new vertex (if any) is the last one; flips may have happened around it
+          if (M.vertexCapacity() > vcap)
+            touched[0] = M.vertexCapacity() - 1;
+          else
+          {
+            touched[0] = fv[0];
+            touched[1] = fv[1];
+            touched[2] = fv[2];
+          }
+        }
+      }
+      if (Trace > 1)
+        std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f,
+          j.Alpha, done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
+      if (!done)
+      {
+        ++S.failedFaces;
+        continue;
+      }
+      // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
+      if (!splitDone)
+        ++Treated[f]; // (sized for f when it was taken)
+      // re-queue: faces around every touched vertex and their neighbours, and f itself
+      for (int v : touched)
+      {
+        if (v == Invalid || M.isDeletedVertex(v))
+          continue;
+        M.outgoing(v, TmpOut);
+        std::vector<int> ring;
+        for (int h : TmpOut)
+          ring.push_back(M.to(h));
+        ring.push_back(v);
+        for (int u : ring)
+        {
+          M.vertexFaces(u, before);
+          for (int g : before)
+            pushFace(g);
+        }
+      }
+      pushFace(f);
+    }
+  }
+}
+} // namespace detail
+} // namespace ebr

@@ -1,0 +1,648 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ebrDriver.h
+ * @brief The remesher's state and phases (internal). remesh() (ebrRemesher.h) makes one Remesher
+ *        and calls run(); each group of member functions lives in the file named after it.
+ */
+#ifndef ebrDriver_h
+#define ebrDriver_h
+
+#include "ebrRemesher.h"
+#include "ebrBoundGeometry.h"
+#include "ebrIntersection.h"
+#include "ebrMesh.h"
+#include "ebrProposal.h"
+#include "ebrQueue.h"
+#include "ebrTaskLanes.h"
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+namespace ebr
+{
+namespace detail
+{
+class Remesher
+{
+public:
+  Remesher(const std::vector<Vec3>& pts, const std::vector<std::array<int, 3>>& tris,
+    const ClosestPointQuery& q, const Options& opt, Result& res)
+    : InP(pts)
+    , InT(tris)
+    , Q(q)
+    , Opt(opt)
+    , Res(res)
+    , S(res.stats)
+  {
+  }
+
+  bool run();
+  double meshMinAngle() const // (over the faces of M; 180 without faces)
+  {
+    double m = 180;
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f))
+        m = std::min(m, faceMinAngle(f));
+    return m;
+  }
+  bool anyFaceBelowTheta() const
+  {
+    for (int f = 0; f < M.faceCapacity(); ++f)
+      if (!M.isDeletedFace(f) && faceMinAngle(f) < Theta)
+        return true;
+    return false;
+  }
+
+private:
+  // ---- phases
+  bool setUp();
+  void indexInput();
+  void simplify();
+  void collapsePass(bool simplifying);
+  std::vector<int> Survivors; // the coarsening's surviving vertices, for a local relocation after it
+  // Vertices of the faces an operator of the angle pass created or changed (commit(), splits):
+  // without the simplification, the final relocation keeps to them, so that the surface changes
+  // only around the faces the angle pass treated. (Not what the final relocation changes: after an
+  // escalation round it runs again, and would otherwise reach one ring further each time.)
+  std::vector<char> Changed;
+  bool MarkChanges = false; // (set while the angle pass runs: only its changes are marked)
+  void markChanged(int v)
+  {
+    if (!MarkChanges)
+      return;
+    if (static_cast<int>(Changed.size()) <= v)
+      Changed.resize(M.vertexCapacity(), 0);
+    Changed[v] = 1;
+  }
+  enum class Scope
+  {
+    Everywhere,      // every vertex
+    AroundSurvivors, // the coarsening's survivors and their neighbours
+    WhereChanged     // the vertices markChanged() marked
+  };
+  void anglePass();
+  void finishingPasses(double lo, double hi);
+  void finalRelocation(Scope scope);
+  void extract();
+
+  // ---- operators (query + act)
+  /// Returns the surviving vertex, or Invalid when no collapse of h's edge is possible.
+  int tryCollapse(int h, double alpha, bool simplifying);
+  bool tryFlip(int e, double oldMinMargin);
+  bool tryRelocate(int v, const Vec3& target, double requiredMin);
+  bool relocateForQuality(int v, double margin);
+  bool optimizeVertex(int v, double floorAngle);
+  Vec3 fidelityTarget(const Proposal& p) const;
+  bool splitLongestSide(int f, double alpha);
+  void flipAround(int v);
+
+  // ---- proposal helpers
+  Vec3 pos(const Proposal& p, int v) const
+  {
+    if (v == p.Moved)
+      return p.MovedPos;
+    return M.position(v);
+  }
+  Vec3 faceNormal(int f) const;
+  double faceMinAngle(int f) const;
+  bool checkGeometry(const Proposal& p, double& newMin) const;
+  double oldMinAngle(const Proposal& p) const;
+  double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
+  double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }
+  struct OpScratch;
+  // An axis-aligned box, closed: two boxes that share a point meet.
+  struct Box
+  {
+    Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
+    void add(const Vec3& p)
+    {
+      Lo = Lo.cwiseMin(p);
+      Hi = Hi.cwiseMax(p);
+    }
+    bool meets(const Box& o) const
+    {
+      return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
+    }
+  };
+  /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
+  /// place of the remesh the decision looked at beyond the proposal's own faces.
+  bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
+  bool certify(const Proposal& p, Certificate& c) { return certify(p, c, Op[0]); }
+  void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
+  bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
+  static constexpr int InputFacesPerTask = 4;
+  static constexpr size_t LocalWitnesses = 32; // (certifyInputFace())
+  std::unique_ptr<TaskLanes> Lanes;
+  void addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x);
+  void commit(const Proposal& p, Certificate& c);
+  void proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
+  void proposeCollapse(int h, const Vec3& at, Proposal& p) const { proposeCollapse(h, at, p, TmpFaces); }
+  void proposeRelocation(int v, const Vec3& at, Proposal& p, std::vector<int>& tmp) const;
+  void proposeRelocation(int v, const Vec3& at, Proposal& p) const { proposeRelocation(v, at, p, TmpFaces); }
+  void proposeFlip(int e, Proposal& p) const;
+
+  // ---- error measure
+  // Exact distance to the input through the query (the locator). The query is the caller's and
+  // need not be thread-safe: with several threads, one calls it at a time (lockQuery()).
+  VInfo queryPoint(const Vec3& x) const
+  {
+    VInfo r;
+    double d2;
+    auto lock = lockQuery();
+    Q.closest(x, r.F, d2);
+    r.D = std::sqrt(d2);
+    return r;
+  }
+  mutable std::mutex QueryMutex;
+  bool LockQuery = false; // (set when certify() runs on several threads)
+  std::unique_lock<std::mutex> lockQuery() const
+  {
+    return LockQuery ? std::unique_lock<std::mutex>(QueryMutex) : std::unique_lock<std::mutex>();
+  }
+  // Distance to the input found by descent over input faces from a hint face: a real distance to a
+  // real input triangle, hence an upper bound of d(x, M_I), which is all a certificate needs. When it
+  // comes out near the bound (where a missed closer face would cost a rejection) or there is no hint,
+  // the exact query decides.
+  // `lane`: the thread's scratch (Scratch).
+  VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid,
+    bool exactIfFar = true, int lane = 0) const;
+  double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
+    const VInfo& ib, const VInfo& ic, double limit, double tol, int lane = 0) const;
+  struct RPiece
+  {
+    Vec3 Q[3];
+    VInfo I[3];
+    int Depth;
+    double Lower, Upper;
+  };
+  struct IPiece
+  {
+    Vec3 Q[3];
+    int Off, N; // candidate subset: PIdx[Off, Off + N), corner entries PVal[3 (Off + k) + j]
+    int W[3];   // witnesses (candidate indices)
+    int FanOff, FanN; // more witnesses (a wedge bound's fan): FanWit[FanOff, FanOff + FanN)
+    int Depth;
+    double Lower, Upper;
+    bool Kept; // far from what the proposal replaces: bounded by the face's old certificate
+  };
+
+  void evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const;
+  double prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int lane) const;
+  // What the bounds work in, one per thread (certify() runs its bounds as tasks on several), with
+  // their counters (summed for the trace).
+  struct alignas(64) Scratch // (a cache line of its own: each thread writes its counters often)
+  {
+    // remesh to input: boundRemeshTriangle(), prismBound(), queryNear()
+    std::vector<RPiece> RPool;
+    std::vector<std::pair<double, int>> RHeap;
+    std::vector<int> PatchFaces, PatchStamp, NearIds;
+    int PatchStampNow = 0;
+    long long RCalls = 0, RSplits = 0, RViol = 0, RExhaust = 0, RFans = 0, RFanWins = 0,
+              RPrisms = 0, RPrismWins = 0;
+    // input to remesh: boundInputTriangle()
+    long long IQuick = 0;
+    std::vector<int> PIdx, RootIdx, FanWit;
+    std::vector<double> PVal, RootRows, MidVal;
+    std::vector<IPiece> Heap;
+    // Distance rows of input vertices against the candidate list of one certify() call
+    // (boundInputTriangle with sharedRows): valid while VRowStamp[v] == VRowNow.
+    std::vector<int> VRowStamp, VRowOffset;
+    std::vector<double> VRowData;
+    int VRowBase = -1;
+    long long ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, ILocal = 0;
+  };
+  mutable std::vector<Scratch> Sc = std::vector<Scratch>(1);
+  long long isum(long long Scratch::*m) const
+  {
+    long long n = 0;
+    for (const auto& x : Sc)
+      n += x.*m;
+    return n;
+  }
+  // Stamp of the distance rows of one certify() call (OpScratch::VRow): unique over all calls, also
+  // when two decide at once, since each lane's rows are kept under it.
+  std::atomic<int> VRowCounter{ 0 };
+  /// `vrow`: with sharedRows, the certify() call's stamp of its rows (OpScratch::VRow).
+  /// `keep` (if given): the box of the faces a proposal replaces, where face t's
+  /// old certificate (InErr[t], InWit[t]) held before it. A piece farther than InErr[t] from that
+  /// box keeps its old bound unrefined (a kept piece) and `*kept` is set: the caller must then add
+  /// t's old witnesses that stay (see certifyInputFace()).
+  double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
+    std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0,
+    const Box* keep = nullptr, bool* kept = nullptr);
+  double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
+  std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
+  /// `hint2`, `hint3`: more faces to start from (or Invalid); `found` (if given): the face the
+  /// projection landed on (Invalid if none), a good hint for a point nearby.
+  Vec3 projectToInput(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid, int* found = nullptr) const;
+
+  // ---- queues
+  void pushFace(int f);
+  void pushEdgesAround(int v);
+  bool reportProgress(double f);
+
+  const std::vector<Vec3>& InP;
+  const std::vector<std::array<int, 3>>& InT;
+  const ClosestPointQuery& Q;
+  Options Opt;
+  Result& Res;
+  Stats& S;
+
+  Mesh M;
+  double Delta = 0;
+  double Theta = 0;
+  std::vector<std::array<int, 3>> InAdj;
+  std::vector<int> InVFStart, InVF; // input vertex -> faces (compressed rows)
+  std::vector<Vec3> InCenter;       // input triangle bounding spheres
+  std::vector<double> InRadius;
+  std::vector<VInfo> VI;
+  std::vector<double> FErr;
+  std::vector<std::vector<int>> InWit;
+  std::vector<double> InErr;
+  std::vector<std::vector<int>> Refs;
+
+  MinHeap FaceHeap, EdgeHeap;
+  std::vector<int> Queued; // per face: the version it waits in FaceHeap with, or -1
+  std::vector<uint8_t> Treated; // per face id: how often an operator was applied for it
+  static constexpr int MaxTreatments = 16;
+  std::vector<int> EdgeStamp;
+  // A vertex made by a split remembers the angle whose queue entry caused it. A collapse that
+  // removes it (or merges onto it) must beat that angle, so a collapse cannot simply undo a split
+  // and re-create the state the split came from (a collapse/split cycle).
+  // It is also protected from collapses as long as the face whose queue entry caused the split
+  // exists and is still bad (the split was made for that face; undoing it would only re-create the
+  // same propagation path, a split/collapse cycle seen on real meshes).
+  std::vector<double> SplitFloor;
+  std::vector<int> SplitCause;
+  std::vector<int> Generation; // 0 for input vertices, 1 + the older parent's for split vertices
+  // Split depth allowed now: 6 generations, raised by 4 for each escalation round (run()).
+  int MaxGeneration = 6;
+  int RoundMaxV = std::numeric_limits<int>::max(); // vertex budget of an escalation round
+  static constexpr int EscalationRounds = 2;
+  bool protectedBySplit(int v) const
+  {
+    if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
+      return false;
+    const int f = SplitCause[v];
+    return !M.isDeletedFace(f) && faceMinAngle(f) < Theta;
+  }
+  long long Ops = 0, MaxOps = 0;
+  int MaxV = 0;
+  bool Aborted = false;
+  // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
+  // iteration of the angle pass and every failed split.
+  int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
+  double ProgressLo = 0, ProgressHi = 1;
+
+  // Uniform hash grid of the remesh faces' bounding boxes, for the self-intersection constraint.
+  // (An unordered map is fine here: it only answers "is there a crossing face", never an order.)
+  double GridH = 1;
+  Vec3 GridO = Vec3::Zero();
+  std::unordered_map<uint64_t, std::vector<int>> Grid;
+  std::vector<std::vector<uint64_t>> GridKeys; // per face, the cells it is in
+  void gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
+  void gridInsert(int f);
+  void gridRebuild();
+  double GridExtent = 1;
+  int GridFaces = 0;
+  void gridRemove(int f);
+  struct CrossScratch;
+  bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
+  bool crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const;
+  // Whether faces f and g of the remesh cross (`proper`: trianglesCross()) or meet
+  // (trianglesMeet()): the test of crossedBefore() and oldPairCrossed().
+  bool facesMet(int f, int g, double eps, double tol, bool proper) const
+  {
+    auto fv = M.faceVertices(f), gv = M.faceVertices(g);
+    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
+    const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+    return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
+  }
+  bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const;
+  // How many corners of two faces are one vertex, or copies of one on a seam (trianglesMeet()'s
+  // sharedIds): corners that only coincide in position are not shared, they touch.
+  template <class A, class B>
+  int sharedCorners(const A& a, const B& b) const
+  {
+    int n = 0;
+    for (int u : a)
+      for (int w : b)
+        n += M.sameSurfaceVertex(u, w) ? 1 : 0;
+    return n;
+  }
+  // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
+  // line of its own, as the other tasks' scratch)
+  struct alignas(64) CrossScratch
+  {
+    std::vector<uint64_t> Keys;
+    std::vector<int> TestStamp, Stamp;
+    int TestStampNow = 0, StampNow = 0;
+    // per new triangle: its corners, its box and the box of its edge opposite the moved vertex (the
+    // whole box where it has no such vertex), and the tolerance of its crossing tests
+    struct Geometry
+    {
+      Vec3 P[3], Lo, Hi, RimLo, RimHi; // (the boxes grown by Tol)
+      double Eps, Tol;                 // trianglesCross()'s margin, contactTolerance()
+    };
+    std::vector<Geometry> Tri;
+  };
+
+  // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
+  // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
+  // others serve the batches of collapsePass(), anglePass() and finalRelocation() (decideBatch()),
+  // where each lane decides operators of its own (Inline: the certify() tasks of such a decision
+  // run on its own lane, Lane, and on the other lanes once they have nothing left to decide). The
+  // counters are summed for the trace.
+  struct alignas(64) OpScratch
+  {
+    std::vector<int> FaceStamp; // per remesh face
+    int FaceStampNow = 0;
+    int RingStamp = 0; // prepareInputFaces(): the faces a proposal replaces and those around them
+    std::vector<int> InStamp; // per input face
+    int InStampNow = 0;
+    std::vector<int> ScreenStamp; // per remesh vertex
+    int ScreenStampNow = 0;
+    // prepareInputFaces()' candidate list, kept between calls: the new triangles and the faces
+    // around the patch (its first CertBaseSize entries), then the affected faces' outside witnesses
+    std::vector<Cand> CertAll;
+    size_t CertBaseSize = 0;
+    Box OldBox; // prepareInputFaces(): the box of the faces the proposal replaces
+    int VRow = 0; // this call's distance-row stamp (VRowCounter)
+    CrossScratch Cross;
+    std::vector<int> TmpFaces, Ring;
+    int Lane = 0;
+    bool Inline = false;
+    double PhaseSec[3] = { 0, 0, 0 }; // trace: vertex, screening, tasks seconds
+    long long CertifyCalls = 0, FailR2I = 0, FailI2R = 0, FailVertex = 0, FailScreen = 0, FailCrossing = 0;
+    void fit(int faces, int vertices, int inputFaces)
+    {
+      if (static_cast<int>(FaceStamp.size()) < faces)
+        FaceStamp.resize(faces, 0);
+      if (static_cast<int>(ScreenStamp.size()) < vertices)
+        ScreenStamp.resize(vertices, 0);
+      if (static_cast<int>(InStamp.size()) < inputFaces)
+        InStamp.resize(inputFaces, 0);
+    }
+  };
+  std::vector<OpScratch> Op = std::vector<OpScratch>(1);
+  long long osum(long long OpScratch::*m) const
+  {
+    long long n = 0;
+    for (const auto& x : Op)
+      n += x.*m;
+    return n;
+  }
+  double osec(int k) const
+  {
+    double t = 0;
+    for (const auto& x : Op)
+      t += x.PhaseSec[k];
+    return t;
+  }
+  void addFace(Box& b, int f) const
+  {
+    for (int v : M.faceVertices(f))
+      b.add(M.position(v));
+  }
+  void addInputFace(Box& b, int t) const
+  {
+    for (int v : InT[t])
+      b.add(InP[v]);
+  }
+  // Adds every vertex of the faces around v0 and v1 (v1 may be Invalid) and every neighbour of
+  // those: the corners of the faces around v0, v1 and around their neighbours.
+  void addTwoRings(int v0, int v1, OpScratch& x, Box& b) const
+  {
+    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    const int seen = ++x.ScreenStampNow; // (the stamp of the ring's vertices)
+    for (int v : { v0, v1 })
+    {
+      if (v == Invalid)
+        continue;
+      M.vertexFaces(v, x.TmpFaces);
+      for (int f : x.TmpFaces)
+        for (int u : M.faceVertices(f))
+          if (x.ScreenStamp[u] != seen)
+          {
+            x.ScreenStamp[u] = seen;
+            x.Ring.push_back(u);
+          }
+    }
+    for (int u : x.Ring)
+    {
+      b.add(M.position(u));
+      M.outgoing(u, x.TmpFaces);
+      for (int o : x.TmpFaces)
+        b.add(M.position(M.to(o)));
+    }
+    x.Ring.clear();
+  }
+  // Adds v0, v1 and their neighbours (a box inside that of addTwoRings()).
+  void addOneRings(int v0, int v1, std::vector<int>& tmp, Box& b) const
+  {
+    for (int v : { v0, v1 })
+    {
+      b.add(M.position(v));
+      M.outgoing(v, tmp);
+      for (int o : tmp)
+        b.add(M.position(M.to(o)));
+    }
+  }
+  // What an operator changes, for the boxes of collapsePass() and finalRelocation(): the corners
+  // of the faces it replaces (at their old places), the moved vertex's new place, the input faces
+  // whose certificates it rewrites and their witnesses (whose back-references change).
+  void addChanged(Box& b, const Proposal& p, const Certificate& c) const
+  {
+    for (int f : p.OldFaces)
+      addFace(b, f);
+    if (p.Moved != Invalid)
+      b.add(p.MovedPos);
+    for (size_t i = 0; i < c.Affected.size(); ++i)
+    {
+      addInputFace(b, c.Affected[i]);
+      for (int r : c.Witnesses[i])
+        if (r >= 0)
+          addFace(b, r);
+    }
+  }
+  // The tasks of one certify() call of a batch's decision (OpScratch::Inline), which its lane
+  // puts on the Board for the other lane to take some of. Each task writes its own results, as
+  // with TaskLanes, so who ran which does not change what the call decides.
+  struct SharedBatch
+  {
+    const void* Object = nullptr;
+    bool (*Call)(const void*, int, int) = nullptr;
+    int N = 0;
+    std::atomic<int> Next{ 0 }, Done{ 0 };
+    std::atomic<bool> Failed{ false };
+    std::exception_ptr Error; // (the first a task threw; written once, under ErrorLock)
+    std::atomic<bool> ErrorLock{ false };
+    // Takes and runs tasks until none is left; after a failure the rest are only counted.
+    void drain(int lane)
+    {
+      for (;;)
+      {
+        const int j = Next.fetch_add(1);
+        if (j >= N)
+          return;
+        if (!Failed.load())
+        {
+          try
+          {
+            if (!Call(Object, j, lane))
+              Failed = true;
+          }
+          catch (...)
+          {
+            if (!ErrorLock.exchange(true))
+              Error = std::current_exception();
+            Failed = true;
+          }
+        }
+        Done.fetch_add(1);
+      }
+    }
+  };
+  // Per lane: the batch it has open (or null), and how many other lanes are looking at it (the
+  // lane closes it, then waits for them to leave, before the batch goes out of scope).
+  std::atomic<SharedBatch*> Board[MaxThreads] = {};
+  std::atomic<int> Helping[MaxThreads] = {};
+
+  // Decides items 0...n-1 of a batch on every lane, each decision alone on its lane (OpScratch
+  // Inline): a lane takes the next item not taken until none is left, then helps with the
+  // certificate tasks of the other lanes' decisions until those are done too. decided[i]: 1 no,
+  // 2 yes. (Which lane decides what changes nothing: a decision reads the mesh, which no decision
+  // writes, and writes its own Decision and its lane's scratch.)
+  template <class F>
+  void decideBatch(int n, int* decided, const F& decide)
+  {
+    std::atomic<int> taken{ 0 }, deciding{ 0 };
+    const int lanes = Lanes->lanes();
+    Lanes->run(lanes, [&](int, int lane) {
+      OpScratch& x = Op[lane];
+      {
+        struct InlineScope
+        {
+          bool& Flag;
+          std::atomic<int>& Count;
+          ~InlineScope()
+          {
+            Flag = false;
+            Count.fetch_sub(1);
+          }
+        } scope{ x.Inline, deciding };
+        deciding.fetch_add(1);
+        x.Inline = true; // (no task batches of its own: every lane is deciding)
+        for (int i; (i = taken.fetch_add(1)) < n;)
+          decided[i] = decide(i, x) ? 2 : 1;
+      }
+      for (int spins = 0; deciding.load() > 0; ++spins)
+      {
+        bool helped = false;
+        for (int other = 0; other < lanes; ++other)
+        {
+          if (other == lane)
+            continue;
+          Helping[other].fetch_add(1);
+          if (SharedBatch* b = Board[other].load())
+          {
+            b->drain(lane);
+            helped = true;
+          }
+          Helping[other].fetch_sub(1);
+        }
+        if (!helped)
+          cpuRelax(spins);
+      }
+      return true;
+    });
+  }
+
+  // Decides items 0...n-1 of a batch: with several lanes and items by decideBatch(), else in
+  // order on this thread.
+  template <class F>
+  void decideAll(int n, int* decided, const F& decide)
+  {
+    if (n > 1 && Lanes->lanes() > 1)
+      decideBatch(n, decided, decide);
+    else
+      for (int i = 0; i < n; ++i)
+        decided[i] = decide(i, Op[0]) ? 2 : 1;
+  }
+
+  // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()), a flip
+  // (queryFlip(), actFlip()) or a relocation (queryRelocation(), actRelocation()).
+  struct Decision
+  {
+    int H = Invalid; // a collapse: the halfedge to collapse (its head survives)
+    int V = Invalid; // a relocation: the vertex
+    int E = Invalid; // a flip: the edge
+    Vec3 At;         // where the survivor or the vertex goes
+    Proposal P;
+    Certificate Cert;
+    Box Read; // with tracking: every place of the remesh the decision read
+  };
+  Decision CQ; // (tryCollapse(), tryRelocate(), relocateForQuality(): one at a time)
+  // The batches of collapsePass(), anglePass() and finalRelocation(): at most Batch edges, faces or
+  // vertices decided at once, chosen among the next Lookahead * Batch; their decisions; the boxes
+  // of what each operator made in a batch changed; the queue entries set aside.
+  static constexpr int Batch = 16, Lookahead = 3;
+  Decision CB[Batch];
+  std::vector<Box> Wrote;
+  HeapEntry Aside[Lookahead * Batch];
+  // Whether the footprint b meets none of the batch's first n footprints (CB[k].Read, which the
+  // decisions start from).
+  bool apartFromBatch(const Box& b, int n) const
+  {
+    for (int k = 0; k < n; ++k)
+      if (CB[k].Read.meets(b))
+        return false;
+    return true;
+  }
+  // Whether the decision CB[i] is still the one it would be now: no box of what the batch's
+  // operators made so far meets the box of what it read.
+  bool stillHolds(int i) const
+  {
+    for (const Box& w : Wrote)
+      if (w.meets(CB[i].Read))
+        return false;
+    return true;
+  }
+  // Whether collapsePass(), anglePass() and finalRelocation() decide batches (on one lane too: the
+  // batches make the result, so every lane count has them). Not with seams: a seam vertex's copies
+  // are read through the link condition, which the boxes do not follow.
+  bool Batches = false;
+  bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
+  /// `wrote` (if given) grows by what the operator changes (addChanged()).
+  int actCollapse(Decision& q, Box* wrote);
+  bool queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track);
+  bool queryRelocationTo(int v, const Vec3& target, double requiredMin, OpScratch& x, Decision& q, bool track);
+  void actRelocation(Decision& q, Box* wrote);
+  bool queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track);
+  void actFlip(Decision& q, Box* wrote);
+  // While set, every operator made (actCollapse(), actFlip(), actRelocation(), and every split)
+  // grows this box by what it changes (anglePass(): the split of a batch's face that found no
+  // operator of its own, which runs alone, with its flips and relocations).
+  Box* Recording = nullptr;
+  // Grows `wrote` (if given) and Recording (if set) by what the operator p changes (addChanged()),
+  // before it is made.
+  void recordChange(Box* wrote, const Proposal& p, const Certificate& c) const
+  {
+    for (Box* b : { wrote, Recording })
+      if (b)
+        addChanged(*b, p, c);
+  }
+  long long BatchesRun = 0, LaterKept = 0; // trace: batches decided, decisions after the first kept
+
+  // scratch
+  mutable std::vector<int> TmpFaces, TmpOut;
+};
+} // namespace detail
+} // namespace ebr
+
+#endif
