@@ -10,6 +10,7 @@ set(ebr_core_source_names
   ebrBoundRemeshToInput.cxx
   ebrBoundInputToRemesh.cxx
   ebrCrossingGrid.cxx
+  ebrCertificateStore.cxx
   ebrCrossings.cxx
   ebrCertify.cxx
   ebrOperators.cxx
@@ -27,4 +28,6 @@ set(ebr_core_header_names
   ebrProposal.h
   ebrTaskLanes.h
   ebrQueue.h
+  ebrCrossingGrid.h
+  ebrCertificateStore.h
   ebrDriver.h)

@@ -29,8 +29,8 @@ void Remesher::anglePass()
     }
     ~Marking() { Flag = false; }
   } marking(MarkChanges);
-  gridRebuild();
-  for (int f = 0; f < M.faceCapacity(); ++f)
+  Grid.rebuild(Remesh);
+  for (int f = 0; f < Remesh.faceCapacity(); ++f)
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));
   std::vector<int> before;
@@ -43,13 +43,13 @@ void Remesher::anglePass()
     double Alpha;
     int H, Kind, FlipH, V;
   };
-  Job jobs[Batch];
-  // The cheap operators of a face, in order (the decision of job i, in CB[i]): a collapse of the
+  Job jobs[BatchSize];
+  // The cheap operators of a face, in order (the decision of job i, in BatchDecision[i]): a collapse of the
   // shortest edge, a flip of one of the two others (longest first), a relocation of a vertex of the
   // short edge, then of the apex of the small angle.
   auto decide = [&](int i, OpScratch& x) {
     Job& j = jobs[i];
-    Decision& q = CB[i];
+    Decision& q = BatchDecision[i];
     const bool track = i > 0;
     j.Kind = 0;
     if (queryCollapse(j.H, j.Alpha, false, x, q, track))
@@ -60,11 +60,11 @@ void Remesher::anglePass()
     if (Opt.allowFlips)
     {
       int others[2], n = 0;
-      for (int h : M.faceHalfedges(M.face(j.H)))
+      for (int h : Remesh.faceHalfedges(Remesh.face(j.H)))
         if (h != j.H)
           others[n++] = h;
-      const double l0 = (M.position(M.to(others[0])) - M.position(M.from(others[0]))).squaredNorm();
-      const double l1 = (M.position(M.to(others[1])) - M.position(M.from(others[1]))).squaredNorm();
+      const double l0 = (Remesh.position(Remesh.to(others[0])) - Remesh.position(Remesh.from(others[0]))).squaredNorm();
+      const double l1 = (Remesh.position(Remesh.to(others[1])) - Remesh.position(Remesh.from(others[1]))).squaredNorm();
       if (l1 > l0)
         std::swap(others[0], others[1]);
       for (int h : others)
@@ -75,7 +75,7 @@ void Remesher::anglePass()
           return true;
         }
     }
-    for (int v : { M.from(j.H), M.to(j.H), M.to(M.next(j.H)) })
+    for (int v : { Remesh.from(j.H), Remesh.to(j.H), Remesh.to(Remesh.next(j.H)) })
       if (queryRelocation(v, 0.1, x, q, track))
       {
         j.Kind = 3;
@@ -84,9 +84,9 @@ void Remesher::anglePass()
       }
     return false;
   };
-  // Batches (Batches; else one face at a time): from the queue, the next faces below theta whose
-  // footprints (the boxes of their corners' two rings) are apart, at most Batch of them among
-  // Lookahead * Batch, are decided against the mesh as it is now (on every lane). Then, in the
+  // Batches (with UseBatches; else one face at a time): from the queue, the next faces below theta whose
+  // footprints (the boxes of their corners' two rings) are apart, at most BatchSize of them among
+  // BatchLookahead * BatchSize, are decided against the mesh as it is now (on every lane). Then, in the
   // queue's order, a face is treated if nothing made before it in the batch changed what its
   // decision read (the boxes, as in collapsePass()): its decided operator is made; where none was
   // found, the boundary-corner test and the split run then, one at a time against the mesh as it
@@ -97,13 +97,13 @@ void Remesher::anglePass()
   while (!FaceHeap.empty())
   {
     int nw = 0, na = 0, looked = 0;
-    const int most = Batches ? Batch : 1;
-    while (nw < most && looked < Lookahead * most && !FaceHeap.empty())
+    const int most = UseBatches ? BatchSize : 1;
+    while (nw < most && looked < BatchLookahead * most && !FaceHeap.empty())
     {
       const HeapEntry en = FaceHeap.top();
       FaceHeap.pop();
       const int f = en.Id;
-      if (M.isDeletedFace(f) || en.Stamp != M.faceVersion(f))
+      if (Remesh.isDeletedFace(f) || en.Stamp != Remesh.faceVersion(f))
         continue;
       ++looked;
       // A face that operators have already treated MaxTreatments times without getting it above
@@ -111,20 +111,20 @@ void Remesher::anglePass()
       // relocation, split and collapse around it, seen on the bunny at 40 degrees). This bounds the
       // work per face id.
       if (static_cast<int>(Treated.size()) <= f)
-        Treated.resize(M.faceCapacity(), 0);
+        Treated.resize(Remesh.faceCapacity(), 0);
       const double alpha = faceMinAngle(f);
       if (Treated[f] >= MaxTreatments || alpha >= Theta)
       {
-        S.hitTreatmentCap = S.hitTreatmentCap || Treated[f] >= MaxTreatments;
+        Statistics.hitTreatmentCap = Statistics.hitTreatmentCap || Treated[f] >= MaxTreatments;
         Queued[f] = -1;
         continue;
       }
-      const auto fv = M.faceVertices(f);
+      const auto fv = Remesh.faceVertices(f);
       Box b;
-      if (Batches)
+      if (UseBatches)
       {
-        addTwoRings(fv[0], fv[1], Op[0], b);
-        addTwoRings(fv[2], Invalid, Op[0], b);
+        addTwoRings(fv[0], fv[1], DecideScratch[0], b);
+        addTwoRings(fv[2], Invalid, DecideScratch[0], b);
         if (!apartFromBatch(b, nw))
         {
           Aside[na++] = en;
@@ -134,23 +134,23 @@ void Remesher::anglePass()
       // the halfedge opposite the smallest angle is the face's shortest edge
       int hmin = Invalid;
       double lmin = Inf;
-      for (int h : M.faceHalfedges(f))
+      for (int h : Remesh.faceHalfedges(f))
       {
-        const double l = (M.position(M.to(h)) - M.position(M.from(h))).squaredNorm();
+        const double l = (Remesh.position(Remesh.to(h)) - Remesh.position(Remesh.from(h))).squaredNorm();
         if (l < lmin)
         {
           lmin = l;
           hmin = h;
         }
       }
-      CB[nw].Read = b;
+      BatchDecision[nw].Read = b;
       jobs[nw++] = { en, alpha, hmin, 0, Invalid, Invalid };
     }
     for (int k = 0; k < na; ++k)
       FaceHeap.push(Aside[k]);
     if (nw == 0)
       continue;
-    int decided[Batch] = {};
+    int decided[BatchSize] = {};
     if (nw > 1)
       ++BatchesRun;
     decideAll(nw, decided, decide);
@@ -159,7 +159,7 @@ void Remesher::anglePass()
     {
       Job& j = jobs[i];
       const int f = j.En.Id;
-      if (M.isDeletedFace(f) || j.En.Stamp != M.faceVersion(f) || !stillHolds(i))
+      if (Remesh.isDeletedFace(f) || j.En.Stamp != Remesh.faceVersion(f) || !stillHolds(i))
       {
         // decided again later, if it is still below theta (queued anew, unless an earlier
         // treatment of the batch queued it already)
@@ -171,34 +171,34 @@ void Remesher::anglePass()
       Queued[f] = -1;
       if (i > 0)
         ++LaterKept;
-      if (++S.iterations > MaxOps)
+      if (++Statistics.iterations > MaxOps)
       {
-        S.hitOperationCap = true;
+        Statistics.hitOperationCap = true;
         return;
       }
-      if ((S.iterations & 63) == 0 &&
+      if ((Statistics.iterations & 63) == 0 &&
         !reportProgress(1.0 - std::min(1.0, static_cast<double>(FaceHeap.size()) / initial)))
         return;
       Wrote.emplace_back();
       Box& wrote = Wrote.back();
-      const auto fv = M.faceVertices(f);
+      const auto fv = Remesh.faceVertices(f);
       bool done = true, splitDone = false;
       int touched[3] = { Invalid, Invalid, Invalid };
       if (j.Kind == 1)
       {
-        touched[0] = actCollapse(CB[i], &wrote);
-        ++S.collapses;
+        touched[0] = actCollapse(BatchDecision[i], &wrote);
+        ++Statistics.collapses;
       }
       else if (j.Kind == 2)
       {
-        touched[0] = M.from(j.FlipH);
-        touched[1] = M.to(j.FlipH);
-        actFlip(CB[i], &wrote);
+        touched[0] = Remesh.from(j.FlipH);
+        touched[1] = Remesh.to(j.FlipH);
+        actFlip(BatchDecision[i], &wrote);
       }
       else if (j.Kind == 3)
       {
-        actRelocation(CB[i], &wrote);
-        ++S.relocations;
+        actRelocation(BatchDecision[i], &wrote);
+        ++Statistics.relocations;
         touched[0] = j.V;
       }
       else
@@ -208,24 +208,24 @@ void Remesher::anglePass()
         // splits would only add faces with smaller angles at it (seen on single input triangles
         // with a needle corner, split up to the vertex cap). Collapses and relocations above may
         // still move it.
-        const int apex = M.to(M.next(j.H));
-        if (M.isBoundaryVertex(apex) && M.nextCopy(apex) == apex) // (not a seam: only one side here)
+        const int apex = Remesh.to(Remesh.next(j.H));
+        if (Remesh.isBoundaryVertex(apex) && Remesh.nextCopy(apex) == apex) // (not a seam: only one side here)
         {
-          M.vertexFaces(apex, before);
+          Remesh.vertexFaces(apex, before);
           double total = 0;
           for (int g : before)
           {
-            const auto gv = M.faceVertices(g);
+            const auto gv = Remesh.faceVertices(g);
             const int k = gv[0] == apex ? 0 : gv[1] == apex ? 1 : 2;
-            total += angleAt(M.position(gv[k]), M.position(gv[(k + 1) % 3]), M.position(gv[(k + 2) % 3]));
+            total += angleAt(Remesh.position(gv[k]), Remesh.position(gv[(k + 1) % 3]), Remesh.position(gv[(k + 2) % 3]));
           }
           if (total < Theta)
           {
-            ++S.failedFaces;
+            ++Statistics.failedFaces;
             continue;
           }
         }
-        const int vcap = M.vertexCapacity();
+        const int vcap = Remesh.vertexCapacity();
         Recording = &wrote; // (what the split and its flips and relocation change)
         done = splitLongestSide(f, j.Alpha);
         Recording = nullptr;
@@ -233,8 +233,8 @@ void Remesher::anglePass()
         {
           splitDone = true;
           // the new vertex (if any) is the last one; flips may have happened around it
-          if (M.vertexCapacity() > vcap)
-            touched[0] = M.vertexCapacity() - 1;
+          if (Remesh.vertexCapacity() > vcap)
+            touched[0] = Remesh.vertexCapacity() - 1;
           else
           {
             touched[0] = fv[0];
@@ -244,11 +244,11 @@ void Remesher::anglePass()
         }
       }
       if (Trace > 1)
-        std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", S.iterations, f,
-          j.Alpha, done ? "ok" : "fail", S.collapses, S.flips, S.relocations, S.splits, M.numVertices());
+        std::fprintf(stderr, "it %lld f %d alpha %.3f -> %s c%lld f%lld r%lld s%lld V%d\n", Statistics.iterations, f,
+          j.Alpha, done ? "ok" : "fail", Statistics.collapses, Statistics.flips, Statistics.relocations, Statistics.splits, Remesh.numVertices());
       if (!done)
       {
-        ++S.failedFaces;
+        ++Statistics.failedFaces;
         continue;
       }
       // splits are bounded on their own (vertex cap, generations) and a long sliver needs many
@@ -257,16 +257,16 @@ void Remesher::anglePass()
       // re-queue: faces around every touched vertex and their neighbours, and f itself
       for (int v : touched)
       {
-        if (v == Invalid || M.isDeletedVertex(v))
+        if (v == Invalid || Remesh.isDeletedVertex(v))
           continue;
-        M.outgoing(v, TmpOut);
+        Remesh.outgoing(v, TmpOut);
         std::vector<int> ring;
         for (int h : TmpOut)
-          ring.push_back(M.to(h));
+          ring.push_back(Remesh.to(h));
         ring.push_back(v);
         for (int u : ring)
         {
-          M.vertexFaces(u, before);
+          Remesh.vertexFaces(u, before);
           for (int g : before)
             pushFace(g);
         }

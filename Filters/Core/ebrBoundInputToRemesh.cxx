@@ -11,7 +11,7 @@ namespace detail
 double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
   std::vector<int>& witnesses, int lane, bool sharedRows, int vrow, const Box* keep, bool* kept)
 {
-  Scratch& s = Sc[lane];
+  Scratch& s = BoundScratch[lane];
   const int nc = static_cast<int>(cands.size());
   witnesses.clear();
   if (nc == 0)
@@ -29,7 +29,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     return c.distance(x);
   };
   // root corners: full rows, shared between the input faces of one certify() call (sharedRows)
-  const auto& T = InT[t];
+  const auto& T = InputTris[t];
   s.RootRows.resize(3 * static_cast<size_t>(nc));
   for (int j = 0; j < 3; ++j)
   {
@@ -37,10 +37,10 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     double* row = &s.RootRows[j * static_cast<size_t>(nc)];
     if (sharedRows)
     {
-      if (s.VRowStamp.size() != InP.size())
+      if (s.VRowStamp.size() != InputPoints.size())
       {
-        s.VRowStamp.assign(InP.size(), 0);
-        s.VRowOffset.assign(InP.size(), 0);
+        s.VRowStamp.assign(InputPoints.size(), 0);
+        s.VRowOffset.assign(InputPoints.size(), 0);
       }
       if (s.VRowBase != vrow)
       {
@@ -53,7 +53,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
         continue;
       }
     }
-    const Vec3& x = InP[v];
+    const Vec3& x = InputPoints[v];
     for (int i = 0; i < nc; ++i)
       row[i] = entry(cands[i], x, (x - cands[i].Center).norm() - cands[i].Radius);
     if (sharedRows)
@@ -74,17 +74,17 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
   s.PIdx.clear();
   s.PVal.clear();
   s.FanWit.clear();
-  const Vec3 faceNormal3 = (InP[T[1]] - InP[T[0]]).cross(InP[T[2]] - InP[T[0]]);
+  const Vec3 faceNormal3 = (InputPoints[T[1]] - InputPoints[T[0]]).cross(InputPoints[T[2]] - InputPoints[T[0]]);
   const bool haveNormal =
     faceNormal3.squaredNorm() > 0 && std::isfinite(faceNormal3.squaredNorm());
   // A piece with corners q, from the parent's subset idx[0..n) and its entries src[j][k] at the
   // piece's corner j: bounds, witnesses and the kept subset (appended to s.PIdx / s.PVal).
-  // A kept piece (see the declaration): every point x of it is farther than r = InErr[t] from the
-  // replaced faces. Before the proposal, some face of InWit[t] was within r of x (the old
+  // A kept piece (see the declaration): every point x of it is farther than r = Certs.inputBound(t) from the
+  // replaced faces. Before the proposal, some face of Certs.witnesses(t) was within r of x (the old
   // certificate); that face is then not replaced, so it still is, and the old bound r holds at x
   // with the old witnesses that stay. (The box test is a lower bound of that distance, with a
   // margin for its rounding.)
-  const double keepR = keep ? InErr[t] : 0;
+  const double keepR = keep ? Certs.inputBound(t) : 0;
   auto keptPiece = [&](const Vec3 q[3]) {
     if (!keep)
       return false;
@@ -281,7 +281,7 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
   heap.clear();
   IPiece root;
   {
-    const Vec3 q[3] = { InP[T[0]], InP[T[1]], InP[T[2]] };
+    const Vec3 q[3] = { InputPoints[T[0]], InputPoints[T[1]], InputPoints[T[2]] };
     const double* src[3] = { &s.RootRows[0], &s.RootRows[nc], &s.RootRows[2 * static_cast<size_t>(nc)] };
     root.Depth = 0;
     makePiece(root, q, src, s.RootIdx.data(), nc, 1);

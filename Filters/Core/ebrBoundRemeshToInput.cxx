@@ -20,7 +20,7 @@ namespace detail
 // is farther than `limit` (a proven violation), or when depth or budget run out.
 void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const
 {
-  Scratch& s = Sc[lane];
+  Scratch& s = BoundScratch[lane];
   const Vec3* q = pc.Q;
   pc.Lower = std::max({ pc.I[0].D, pc.I[1].D, pc.I[2].D });
   double upper = pc.Lower + coverRadius(q[0], q[1], q[2]);
@@ -85,14 +85,14 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) c
             edge = e;
         if (edge < 0)
           continue;
-        const auto& t1 = InT[f1];
-        const Vec3 &e0 = InP[t1[edge]], &e1 = InP[t1[(edge + 1) % 3]], &p1 = InP[t1[(edge + 2) % 3]];
-        const auto& t2 = InT[f2];
+        const auto& t1 = InputTris[f1];
+        const Vec3 &e0 = InputPoints[t1[edge]], &e1 = InputPoints[t1[(edge + 1) % 3]], &p1 = InputPoints[t1[(edge + 2) % 3]];
+        const auto& t2 = InputTris[f2];
         int opp = 0;
         while (opp < 2 && (t2[opp] == t1[edge] || t2[opp] == t1[(edge + 1) % 3]))
           ++opp;
         Vec3 normal;
-        if (!hingePlane(e0, e1, p1, InP[t2[opp]], normal))
+        if (!hingePlane(e0, e1, p1, InputPoints[t2[opp]], normal))
           continue;
         const double r1[3] = { get(i, 0), get(i, 1), get(i, 2) };
         const double r2[3] = { get(k, 0), get(k, 1), get(k, 2) };
@@ -110,29 +110,29 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) c
     const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
     for (int a = 0; a < 3 && upper > limit && std::isfinite(n.squaredNorm()) && n.squaredNorm() > 0; ++a)
     {
-      const int u = InT[cand[0]][a];
+      const int u = InputTris[cand[0]][a];
       bool common = true;
       for (int i = 1; i < nc; ++i)
-        common = common && (InT[cand[i]][0] == u || InT[cand[i]][1] == u || InT[cand[i]][2] == u);
+        common = common && (InputTris[cand[i]][0] == u || InputTris[cand[i]][1] == u || InputTris[cand[i]][2] == u);
       if (!common || InVFStart[u + 1] - InVFStart[u] > MaxFan)
         continue;
       // (where u is far from the piece's plane, the point of the piece on u's axis is about as far
       // from the fan and the bound cannot succeed: measured to cost more than it saves)
-      if (std::abs(n.dot(InP[u] - q[0])) > 0.5 * limit * std::sqrt(n.squaredNorm()))
+      if (std::abs(n.dot(InputPoints[u] - q[0])) > 0.5 * limit * std::sqrt(n.squaredNorm()))
         continue;
       FanTri fan[MaxFan];
       int nt = 0;
       for (int i = InVFStart[u]; i < InVFStart[u + 1]; ++i)
       {
         const int f = InVF[i];
-        const auto& t = InT[f];
+        const auto& t = InputTris[f];
         const int k = t[0] == u ? 0 : t[1] == u ? 1 : 2;
-        fan[nt++] = { InP[t[(k + 1) % 3]], InP[t[(k + 2) % 3]], f };
+        fan[nt++] = { InputPoints[t[(k + 1) % 3]], InputPoints[t[(k + 2) % 3]], f };
       }
       int used[4 * MaxFan], nused = 0;
       ++s.RFans;
       const double b = fanBound(
-        q, InP[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
+        q, InputPoints[u], n, fan, nt, [&](int f, const Vec3& x) { return inputDistanceTo(x, f); }, limit,
         used, nused);
       if (nused > 0)
       {
@@ -163,9 +163,9 @@ void Remesher::evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) c
 // rounding hide a fold and certify 7e-9 where the distance is 0.4; TestCoreRemesh has the case).
 // Returns Inf when it does not apply or its bound exceeds `stop`.
 constexpr int MaxPatch = 48;
-double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int lane) const
+double Remesher::prismBound(const Vec3 q[3], const InputDistance ci[3], double stop, int lane) const
 {
-  Scratch& s = Sc[lane];
+  Scratch& s = BoundScratch[lane];
   const Vec3 n = (q[1] - q[0]).cross(q[2] - q[0]);
   if (!(n.squaredNorm() > 0) || !std::isfinite(n.squaredNorm()))
     return Inf;
@@ -177,15 +177,15 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int
   }
   const int seeds[3] = { ci[0].F, ci[1].F, ci[2].F };
   auto& patch = s.PatchFaces;
-  if (!prismPatch(q, n, InP, InT, InAdj, seeds, 3, MaxPatch, patch, s.PatchStamp, ++s.PatchStampNow))
+  if (!prismPatch(q, n, InputPoints, InputTris, InAdj, seeds, 3, MaxPatch, patch, s.PatchStamp, ++s.PatchStampNow))
     return Inf;
   double b = 0;
   bool any = false;
   for (int f : patch)
   {
-    const auto& t = InT[f];
+    const auto& t = InputTris[f];
     Vec3 poly[16];
-    const int np = clipToPrism(q, InP[t[0]], InP[t[1]], InP[t[2]], n, poly);
+    const int np = clipToPrism(q, InputPoints[t[0]], InputPoints[t[1]], InputPoints[t[2]], n, poly);
     any = any || np > 0;
     for (int j = 0; j < np; ++j)
     {
@@ -200,10 +200,10 @@ double Remesher::prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int
   return b;
 }
 
-double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
-  const VInfo& ib, const VInfo& ic, double limit, double tol, int lane) const
+double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const InputDistance& ia,
+  const InputDistance& ib, const InputDistance& ic, double limit, double tol, int lane) const
 {
-  Scratch& s = Sc[lane];
+  Scratch& s = BoundScratch[lane];
   // best first: a heap of (upper bound, piece index into the pool)
   auto& pool = s.RPool;
   auto& heap = s.RHeap;
@@ -261,7 +261,7 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     }
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
-    const VInfo im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F, true, lane);
+    const InputDistance im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F, true, lane);
     for (int k = 0; k < 2; ++k)
     {
       pool.emplace_back();

@@ -12,13 +12,13 @@ namespace detail
 {
 void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratch& x)
 {
-  M.vertexFaces(v, x.TmpFaces);
+  Remesh.vertexFaces(v, x.TmpFaces);
   for (int f : x.TmpFaces)
     if (x.FaceStamp[f] != stamp)
     {
       x.FaceStamp[f] = stamp;
-      auto fv = M.faceVertices(f);
-      out.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), f);
+      auto fv = Remesh.faceVertices(f);
+      out.emplace_back(Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]), f);
     }
 }
 
@@ -27,7 +27,7 @@ void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratc
 bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read)
 {
   ++x.CertifyCalls;
-  x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+  x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), static_cast<int>(InputTris.size()));
   const int lane0 = x.Lane; // (the deciding thread's lane: its queries' scratch)
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
@@ -46,7 +46,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   // of a certificate that succeeds is written)
   if (p.Moved != Invalid)
   {
-    c.MovedInfo = queryNear(p.MovedPos, VI[p.Moved].F, Invalid, Invalid, true, lane0);
+    c.MovedInfo = queryNear(p.MovedPos, Certs.vertex(p.Moved).F, Invalid, Invalid, true, lane0);
     if (c.MovedInfo.D > Delta)
     {
       ++x.FailVertex;
@@ -55,10 +55,10 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
     }
   }
   lap(0);
-  auto info = [&](int v) -> const VInfo& {
+  auto info = [&](int v) -> const InputDistance& {
     if (v == p.Moved)
       return c.MovedInfo;
-    return VI[v];
+    return Certs.vertex(v);
   };
   // Screening: a point of a new triangle farther than delta from the input disproves the proposal.
   // Centroids and edge midpoints find most violations before any certificate is refined.
@@ -100,12 +100,11 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   ++x.InStampNow;
   for (int f : p.OldFaces)
   {
-    for (int t : Refs[f])
+    for (int t : Certs.witnessOf(f))
     {
       if (x.InStamp[t] == x.InStampNow)
         continue;
-      const auto& w = InWit[t];
-      if (std::find(w.begin(), w.end(), f) == w.end())
+      if (!Certs.isWitness(t, f))
         continue; // stale back-reference
       x.InStamp[t] = x.InStampNow;
       c.Affected.push_back(t);
@@ -117,7 +116,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
     for (int t : c.Affected)
     {
       addInputFace(*read, t);
-      for (int w : InWit[t])
+      for (int w : Certs.witnesses(t))
         addFace(*read, w);
     }
   }
@@ -235,7 +234,7 @@ void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x
   for (size_t k = 0; k < p.Tris.size(); ++k)
   {
     const auto& t = p.Tris[k];
-    all.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), -static_cast<int>(k) - 1);
+    all.emplace_back(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]), newTriangleRef(static_cast<int>(k)));
   }
   ++x.FaceStampNow;
   x.RingStamp = x.FaceStampNow;
@@ -253,12 +252,12 @@ void Remesher::prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x
   // distance rows of their shared corners are computed once (per thread)
   ++x.FaceStampNow;
   for (int u : c.Affected)
-    for (int w : InWit[u])
+    for (int w : Certs.witnesses(u))
       if (x.FaceStamp[w] != x.RingStamp && x.FaceStamp[w] != x.FaceStampNow)
       {
         x.FaceStamp[w] = x.FaceStampNow;
-        auto fv = M.faceVertices(w);
-        all.emplace_back(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w);
+        auto fv = Remesh.faceVertices(w);
+        all.emplace_back(Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]), w);
       }
   x.VRow = ++VRowCounter;
 }
@@ -270,12 +269,12 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
   // Quick certificate: one candidate within the bound of all three corners bounds the whole face
   // (the distance to a triangle is convex). It is the root test of boundInputTriangle without the
   // full distance rows, tried on what replaces the face's witnesses.
-  const auto& T = InT[t];
+  const auto& T = InputTris[t];
   auto covers = [&](const Vec3& A, const Vec3& B, const Vec3& C, int ref) {
     double m = 0;
     for (int j = 0; j < 3; ++j)
     {
-      m = std::max(m, distanceToTriangle(InP[T[j]], A, B, C));
+      m = std::max(m, distanceToTriangle(InputPoints[T[j]], A, B, C));
       if (m > Delta)
         return false;
     }
@@ -283,14 +282,14 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
     c.Witnesses[i].assign(1, ref);
     return true;
   };
-  for (int w : InWit[t])
+  for (int w : Certs.witnesses(t))
   {
     if (x.FaceStamp[w] != x.RingStamp)
     {
-      auto fv = M.faceVertices(w); // unchanged face away from the patch
-      if (covers(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), w))
+      auto fv = Remesh.faceVertices(w); // unchanged face away from the patch
+      if (covers(Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]), w))
       {
-        ++Sc[lane].IQuick;
+        ++BoundScratch[lane].IQuick;
         return true;
       }
       continue;
@@ -298,11 +297,11 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
     for (size_t k = 0; k < x.CertBaseSize; ++k) // the face itself, or the new triangle that keeps its id
     {
       const Cand& b = x.CertAll[k];
-      if (b.Ref == w || (b.Ref < 0 && p.Tris[-b.Ref - 1].Id == w))
+      if (b.Ref == w || (isNewTriangleRef(b.Ref) && p.Tris[newTriangleIndex(b.Ref)].Id == w))
       {
         if (covers(b.A, b.B, b.C, b.Ref)) // (once per face: unprepared)
         {
-          ++Sc[lane].IQuick;
+          ++BoundScratch[lane].IQuick;
           return true;
         }
         break;
@@ -315,15 +314,15 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
   // forgets witnesses the face no longer needs. At 32 the outputs of the twelve issue-set meshes at
   // theta 30 to 40 are those of full bounds; at 8 about 150 faces of the elephant were bounded
   // locally, and half the outputs took other paths.)
-  const bool local = InWit[t].size() >= LocalWitnesses;
+  const bool local = Certs.witnesses(t).size() >= LocalWitnesses;
   bool kept = false;
   const double b = boundInputTriangle(t, x.CertAll, Delta, Inf, c.Witnesses[i], lane, true, x.VRow,
     local ? &x.OldBox : nullptr, &kept);
   c.AffectedBound[i] = b;
   if (b <= Delta && kept)
   {
-    ++Sc[lane].ILocal;
-    for (int w : InWit[t])
+    ++BoundScratch[lane].ILocal;
+    for (int w : Certs.witnesses(t))
       if (std::find(p.OldFaces.begin(), p.OldFaces.end(), w) == p.OldFaces.end())
         c.Witnesses[i].push_back(w);
   }
@@ -332,41 +331,11 @@ bool Remesher::certifyInputFace(const Proposal& p, Certificate& c, int i, int la
 
 void Remesher::commit(const Proposal& p, Certificate& c)
 {
-  const int nf = M.faceCapacity();
-  if (static_cast<int>(FErr.size()) < nf)
-  {
-    FErr.resize(nf, 0.0);
-    Refs.resize(nf);
-  }
-  if (static_cast<int>(VI.size()) < M.vertexCapacity())
-    VI.resize(M.vertexCapacity());
-  // candidate refs: >= 0 an unchanged face, < 0 the new triangle -(ref + 1) of the proposal
-  auto resolve = [&](int ref) { return ref >= 0 ? ref : p.Tris[-ref - 1].Id; };
   for (int f : p.OldFaces)
-  {
-    Refs[f].clear();
-    gridRemove(f);
-  }
+    Grid.remove(f);
   for (const auto& t : p.Tris)
-    gridInsert(t.Id);
-  for (size_t k = 0; k < p.Tris.size(); ++k)
-    FErr[resolve(-static_cast<int>(k) - 1)] = c.TriBound[k];
-  if (p.Moved != Invalid)
-    VI[p.Moved] = c.MovedInfo;
-  for (size_t i = 0; i < c.Affected.size(); ++i)
-  {
-    int t = c.Affected[i];
-    auto& w = InWit[t];
-    w.clear();
-    for (int r : c.Witnesses[i])
-      w.push_back(resolve(r));
-    std::sort(w.begin(), w.end());
-    w.erase(std::unique(w.begin(), w.end()), w.end());
-    InErr[t] = c.AffectedBound[i];
-    for (int f : w)
-      if (Refs[f].empty() || Refs[f].back() != t)
-        Refs[f].push_back(t);
-  }
+    Grid.insert(Remesh, t.Id);
+  Certs.commit(Remesh, p, c);
   for (const auto& t : p.Tris)
     for (int v : t.V)
       markChanged(v);

@@ -12,30 +12,30 @@ namespace detail
 // Queues
 void Remesher::pushFace(int f)
 {
-  if (M.isDeletedFace(f))
+  if (Remesh.isDeletedFace(f))
     return;
   if (static_cast<int>(Queued.size()) <= f)
-    Queued.resize(M.faceCapacity(), -1);
-  if (Queued[f] == M.faceVersion(f))
+    Queued.resize(Remesh.faceCapacity(), -1);
+  if (Queued[f] == Remesh.faceVersion(f))
     return; // already waiting with this version
   double a = faceMinAngle(f);
   if (a < Theta)
   {
-    FaceHeap.push({ a, f, M.faceVersion(f) });
-    Queued[f] = M.faceVersion(f);
+    FaceHeap.push({ a, f, Remesh.faceVersion(f) });
+    Queued[f] = Remesh.faceVersion(f);
   }
 }
 
 void Remesher::pushEdgesAround(int v)
 {
-  M.vertexFaces(v, TmpFaces);
+  Remesh.vertexFaces(v, TmpFaces);
   for (int f : TmpFaces)
-    for (int h : M.faceHalfedges(f))
+    for (int h : Remesh.faceHalfedges(f))
     {
       int e = Mesh::edge(h);
       if (static_cast<int>(EdgeStamp.size()) <= e)
-        EdgeStamp.resize(M.edgeCapacity(), 0);
-      double l = (M.position(M.to(h)) - M.position(M.from(h))).norm();
+        EdgeStamp.resize(Remesh.edgeCapacity(), 0);
+      double l = (Remesh.position(Remesh.to(h)) - Remesh.position(Remesh.from(h))).norm();
       EdgeHeap.push({ l, e, ++EdgeStamp[e] });
     }
 }
@@ -47,7 +47,7 @@ bool Remesher::reportProgress(double f)
   if (Opt.progress && !Opt.progress(ProgressLo + (ProgressHi - ProgressLo) * std::clamp(f, 0.0, 1.0)))
   {
     Aborted = true;
-    S.aborted = true;
+    Statistics.aborted = true;
     return false;
   }
   return true;
@@ -72,12 +72,12 @@ void Remesher::collapsePass(bool simplifying)
   // guard where theta is smaller (theta = 0 must not mean needles)
   const double need = std::max(Theta, Opt.simplificationAngleGuard);
   EdgeHeap = MinHeap(); // (an aborted pass leaves entries)
-  EdgeStamp.assign(M.edgeCapacity(), 0);
-  for (int e = 0; e < M.edgeCapacity(); ++e)
-    if (!M.isDeletedEdge(e))
+  EdgeStamp.assign(Remesh.edgeCapacity(), 0);
+  for (int e = 0; e < Remesh.edgeCapacity(); ++e)
+    if (!Remesh.isDeletedEdge(e))
     {
       int h = 2 * e;
-      double l = (M.position(M.to(h)) - M.position(M.from(h))).norm();
+      double l = (Remesh.position(Remesh.to(h)) - Remesh.position(Remesh.from(h))).norm();
       EdgeHeap.push({ l, e, EdgeStamp[e] });
     }
   const double total = static_cast<double>(EdgeHeap.size());
@@ -87,7 +87,7 @@ void Remesher::collapsePass(bool simplifying)
   // could not stop it)
   if (!reportProgress(0.0))
     return;
-  auto stale = [&](const HeapEntry& en) { return M.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id]; };
+  auto stale = [&](const HeapEntry& en) { return Remesh.isDeletedEdge(en.Id) || en.Stamp != EdgeStamp[en.Id]; };
   // The next entry that is not stale (false when none is left, or the progress callback stopped).
   bool stopped = false;
   auto next = [&](HeapEntry& en) {
@@ -106,15 +106,15 @@ void Remesher::collapsePass(bool simplifying)
     return false;
   };
   auto made = [&](int keep) {
-    ++(simplifying ? S.simplifyCollapses : S.coarseningCollapses);
+    ++(simplifying ? Statistics.simplifyCollapses : Statistics.coarseningCollapses);
     if (!simplifying)
       Survivors.push_back(keep);
-    if (2 * M.numFaces() < GridFaces)
-      gridRebuild();
+    if (2 * Remesh.numFaces() < Grid.facesAtRebuild())
+      Grid.rebuild(Remesh);
     pushEdgesAround(keep);
   };
-  // Batches: the next edges of the queue whose footprints are apart, win[0...nw), at most Batch
-  // among Lookahead * Batch, are decided against the mesh as it is now (on every lane, each
+  // Batches (with UseBatches): the next edges of the queue whose footprints are apart, win[0...nw), at most BatchSize
+  // among BatchLookahead * BatchSize, are decided against the mesh as it is now (on every lane, each
   // decision alone on its lane). Then, in that order, a decision is kept if its edge is not stale
   // and the box of what it read (its edge's two rings, every position it tried, the input faces
   // and witnesses its certificates read) meets none of the boxes of what the collapses made
@@ -127,34 +127,34 @@ void Remesher::collapsePass(bool simplifying)
   // decision is always kept: a collapse, or the edge is dropped), entries go back only as they
   // were (set aside, or decided again), and only a collapse pushes new ones: so every batch
   // either removes a vertex or leaves one entry fewer.
-  HeapEntry win[Batch];
+  HeapEntry win[BatchSize];
   while (next(win[0]))
   {
     int nw = 1;
-    if (Batches)
+    if (UseBatches)
     {
       // (each edge's footprint, the box of its two rings, is where its decision's box starts)
-      CB[0].Read = Box();
-      addTwoRings(M.from(2 * win[0].Id), M.to(2 * win[0].Id), Op[0], CB[0].Read);
+      BatchDecision[0].Read = Box();
+      addTwoRings(Remesh.from(2 * win[0].Id), Remesh.to(2 * win[0].Id), DecideScratch[0], BatchDecision[0].Read);
       int na = 0, looked = 1;
       HeapEntry en;
-      while (nw < Batch && looked < Lookahead * Batch && next(en))
+      while (nw < BatchSize && looked < BatchLookahead * BatchSize && next(en))
       {
         ++looked;
         // (first the box of the edge's one rings, inside that of its two rings: where it meets a
         // footprint already, so does the footprint)
         Box b;
-        addOneRings(M.from(2 * en.Id), M.to(2 * en.Id), TmpOut, b);
+        addOneRings(Remesh.from(2 * en.Id), Remesh.to(2 * en.Id), TmpOut, b);
         bool apart = apartFromBatch(b, nw);
         if (apart)
         {
-          addTwoRings(M.from(2 * en.Id), M.to(2 * en.Id), Op[0], b);
+          addTwoRings(Remesh.from(2 * en.Id), Remesh.to(2 * en.Id), DecideScratch[0], b);
           apart = apartFromBatch(b, nw);
         }
         if (apart)
         {
           win[nw] = en;
-          CB[nw++].Read = b;
+          BatchDecision[nw++].Read = b;
         }
         else
           Aside[na++] = en;
@@ -171,10 +171,10 @@ void Remesher::collapsePass(bool simplifying)
         made(keep);
       continue;
     }
-    int decided[Batch] = {}; // 1 no collapse, 2 a collapse
+    int decided[BatchSize] = {}; // 1 no collapse, 2 a collapse
     ++BatchesRun;
     auto decide = [&](int i, OpScratch& x) {
-      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, CB[i], i > 0);
+      return queryCollapse(2 * win[i].Id, alpha, simplifying, x, BatchDecision[i], i > 0);
     };
     decideAll(nw, decided, decide);
     Wrote.clear();
@@ -192,7 +192,7 @@ void Remesher::collapsePass(bool simplifying)
       if (decided[i] == 2)
       {
         Wrote.emplace_back();
-        made(actCollapse(CB[i], &Wrote.back()));
+        made(actCollapse(BatchDecision[i], &Wrote.back()));
       }
     }
   }

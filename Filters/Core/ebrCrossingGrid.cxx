@@ -1,22 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // The hash grid of the remesh faces' boxes (the no-crossing constraint's candidates).
-#include "ebrDriver.h"
+#include "ebrCrossingGrid.h"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace ebr
 {
 namespace detail
 {
-void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const
+void CrossingGrid::cellsOfBox(const Vec3& lo, const Vec3& hi, std::vector<uint64_t>& keys) const
 {
   keys.clear();
-  const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
   int i0[3], i1[3];
   for (int k = 0; k < 3; ++k)
   {
-    i0[k] = static_cast<int>(std::floor((lo[k] - GridO[k]) / GridH));
-    i1[k] = static_cast<int>(std::floor((hi[k] - GridO[k]) / GridH));
+    i0[k] = static_cast<int>(std::floor((lo[k] - Origin[k]) / H));
+    i1[k] = static_cast<int>(std::floor((hi[k] - Origin[k]) / H));
   }
   for (int x = i0[0]; x <= i1[0]; ++x)
     for (int y = i0[1]; y <= i1[1]; ++y)
@@ -26,52 +28,55 @@ void Remesher::gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vecto
           static_cast<uint64_t>(static_cast<uint32_t>(z) & 0x1fffff));
 }
 
-// The crossing grid's cell is about two mean edge lengths of the current remesh: the simplification
-// coarsens the remesh tens of times, and a fixed cell is too fine at its end or too coarse at its
-// start. Rebuilt when a collapse pass has halved the face count and at the start of the angle pass
-// (which may double it); the grid's answers do not depend on it.
-void Remesher::gridRebuild()
+void CrossingGrid::cellsOfTriangle(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const
+{
+  cellsOfBox(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), keys);
+}
+
+// Rebuilt when a collapse pass has halved the face count and at the start of the angle pass
+// (which may double it).
+void CrossingGrid::rebuild(const Mesh& mesh)
 {
   double sum = 0;
   long long n = 0;
-  for (int f = 0; f < M.faceCapacity(); ++f)
-    if (!M.isDeletedFace(f))
+  for (int f = 0; f < mesh.faceCapacity(); ++f)
+    if (!mesh.isDeletedFace(f))
     {
-      auto fv = M.faceVertices(f);
+      auto fv = mesh.faceVertices(f);
       for (int k = 0; k < 3; ++k)
-        sum += (M.position(fv[(k + 1) % 3]) - M.position(fv[k])).norm();
+        sum += (mesh.position(fv[(k + 1) % 3]) - mesh.position(fv[k])).norm();
       n += 3;
     }
-  const double mean = n > 0 ? sum / static_cast<double>(n) : GridExtent;
-  GridH = std::max({ 2.0 * mean, GridExtent / 8192.0, 1e-300 });
-  Grid.clear();
-  GridKeys.resize(M.faceCapacity());
-  for (int f = 0; f < M.faceCapacity(); ++f)
+  const double mean = n > 0 ? sum / static_cast<double>(n) : Extent;
+  H = std::max({ 2.0 * mean, Extent / 8192.0, 1e-300 });
+  Cells.clear();
+  FaceCells.resize(mesh.faceCapacity());
+  for (int f = 0; f < mesh.faceCapacity(); ++f)
   {
-    GridKeys[f].clear();
-    if (!M.isDeletedFace(f))
-      gridInsert(f);
+    FaceCells[f].clear();
+    if (!mesh.isDeletedFace(f))
+      insert(mesh, f);
   }
-  GridFaces = M.numFaces();
+  FacesAtRebuild = mesh.numFaces();
 }
 
-void Remesher::gridInsert(int f)
+void CrossingGrid::insert(const Mesh& mesh, int f)
 {
-  if (static_cast<int>(GridKeys.size()) <= f)
-    GridKeys.resize(M.faceCapacity());
-  auto fv = M.faceVertices(f);
-  gridCells(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]), GridKeys[f]);
-  for (uint64_t k : GridKeys[f])
-    Grid[k].push_back(f);
+  if (static_cast<int>(FaceCells.size()) <= f)
+    FaceCells.resize(mesh.faceCapacity());
+  auto fv = mesh.faceVertices(f);
+  cellsOfTriangle(mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2]), FaceCells[f]);
+  for (uint64_t k : FaceCells[f])
+    Cells[k].push_back(f);
 }
 
-void Remesher::gridRemove(int f)
+void CrossingGrid::remove(int f)
 {
-  if (f >= static_cast<int>(GridKeys.size()))
+  if (f >= static_cast<int>(FaceCells.size()))
     return;
-  for (uint64_t k : GridKeys[f])
+  for (uint64_t k : FaceCells[f])
   {
-    auto& cell = Grid[k];
+    auto& cell = Cells[k];
     auto it = std::find(cell.begin(), cell.end(), f);
     if (it != cell.end())
     {
@@ -79,11 +84,44 @@ void Remesher::gridRemove(int f)
       cell.pop_back();
     }
   }
-  GridKeys[f].clear();
+  FaceCells[f].clear();
 }
 
-// True if one of the faces a proposal replaces already crosses face g (`proper`: the new triangle
-// crosses g) or meets it (else: the new triangle only touches g, or comes within tol): the
-// intersection is then the input's own (an input that intersects itself), not one the operator
+std::string CrossingGrid::validate(const Mesh& mesh) const
+{
+  std::ostringstream err;
+  std::vector<uint64_t> keys;
+  size_t listed = 0;
+  for (int f = 0; f < mesh.faceCapacity(); ++f)
+  {
+    const bool live = !mesh.isDeletedFace(f);
+    const std::vector<uint64_t> none;
+    const auto& mine = f < static_cast<int>(FaceCells.size()) ? FaceCells[f] : none;
+    if (!live)
+    {
+      if (!mine.empty())
+        err << "removed face " << f << " is still listed in " << mine.size() << " cell(s); ";
+      continue;
+    }
+    auto fv = mesh.faceVertices(f);
+    cellsOfTriangle(mesh.position(fv[0]), mesh.position(fv[1]), mesh.position(fv[2]), keys);
+    if (keys != mine)
+      err << "face " << f << " is listed in other cells than its box covers (moved without an update); ";
+    for (uint64_t k : keys)
+    {
+      const std::vector<int>* c = cell(k);
+      const long n = c ? static_cast<long>(std::count(c->begin(), c->end(), f)) : 0;
+      if (n != 1)
+        err << "face " << f << " is in a cell of its box " << n << " times; ";
+    }
+    listed += keys.size();
+  }
+  size_t entries = 0;
+  for (const auto& kv : Cells)
+    entries += kv.second.size();
+  if (entries != listed)
+    err << "the cells hold " << entries << " entries for " << listed << " listings of live faces; ";
+  return err.str();
+}
 } // namespace detail
 } // namespace ebr

@@ -22,8 +22,8 @@ bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol, b
 bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
 {
   // (its own stamps, x: it runs as a task of certify(), beside others)
-  if (static_cast<int>(x.Stamp.size()) < M.faceCapacity())
-    x.Stamp.resize(M.faceCapacity(), 0);
+  if (static_cast<int>(x.Stamp.size()) < Remesh.faceCapacity())
+    x.Stamp.resize(Remesh.faceCapacity(), 0);
   const int own = ++x.StampNow;
   for (int f : p.OldFaces)
     x.Stamp[f] = own;
@@ -54,22 +54,22 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
   {
     const auto& t = p.Tris[i];
     const auto& G = x.Tri[i];
-    gridCells(G.Lo, G.Hi, G.Hi, x.Keys); // (the box grown by the contact tolerance)
+    Grid.cellsOfBox(G.Lo, G.Hi, x.Keys); // (the box grown by the contact tolerance)
     ++x.TestStampNow;
-    if (static_cast<int>(x.TestStamp.size()) < M.faceCapacity())
-      x.TestStamp.resize(M.faceCapacity(), 0);
+    if (static_cast<int>(x.TestStamp.size()) < Remesh.faceCapacity())
+      x.TestStamp.resize(Remesh.faceCapacity(), 0);
     for (uint64_t k : x.Keys)
     {
-      auto it = Grid.find(k);
-      if (it == Grid.end())
+      const std::vector<int>* cell = Grid.cell(k);
+      if (!cell)
         continue;
-      for (int g : it->second)
+      for (int g : *cell)
       {
-        if (x.Stamp[g] == own || x.TestStamp[g] == x.TestStampNow || M.isDeletedFace(g))
+        if (x.Stamp[g] == own || x.TestStamp[g] == x.TestStampNow || Remesh.isDeletedFace(g))
           continue;
         x.TestStamp[g] = x.TestStampNow; // a face in several cells is tested once
-        auto gv = M.faceVertices(g);
-        const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+        auto gv = Remesh.faceVertices(g);
+        const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
         if (!meet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
           continue; // boxes apart
         const int shared = sharedCorners(gv, t.V);
@@ -121,7 +121,7 @@ bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, doubl
 {
   const int fi = p.Tris[i].Id, fj = p.Tris[j].Id;
   auto replaced = [&](int f) {
-    return f >= 0 && f < M.faceCapacity() && !M.isDeletedFace(f) &&
+    return f >= 0 && f < Remesh.faceCapacity() && !Remesh.isDeletedFace(f) &&
       std::find(p.OldFaces.begin(), p.OldFaces.end(), f) != p.OldFaces.end();
   };
   return replaced(fi) && replaced(fj) && facesMet(fi, fj, eps, tol, proper);

@@ -9,10 +9,10 @@ namespace ebr
 {
 namespace detail
 {
-VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool exactIfFar, int lane) const
+InputDistance Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool exactIfFar, int lane) const
 {
-  std::vector<int>& nearIds = Sc[lane].NearIds;
-  VInfo r;
+  std::vector<int>& nearIds = BoundScratch[lane].NearIds;
+  InputDistance r;
   r.F = Invalid;
   r.D = Inf;
   int feat = Inside;
@@ -56,7 +56,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
       consider(InAdj[r.F][feat - OnAB]);
     else
     {
-      const int v = InT[r.F][feat - AtA];
+      const int v = InputTris[r.F][feat - AtA];
       for (int i = InVFStart[v]; i < InVFStart[v + 1]; ++i)
         consider(InVF[i]);
     }
@@ -70,7 +70,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
   {
     // would be a rejection: let the exact query decide whether a closer face was missed
     auto lock = lockQuery();
-    if (Q.trianglesNear(x, Delta, nearIds))
+    if (Query.trianglesNear(x, Delta, nearIds))
     {
       lock = std::unique_lock<std::mutex>(); // (nearIds is this thread's)
       // (the locator's candidates, measured with the kernel every other distance here uses)
@@ -93,7 +93,7 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
     }
     int f;
     double d2;
-    if (Q.closestWithin(x, Delta, f, d2) && f != Invalid && std::sqrt(d2) < r.D)
+    if (Query.closestWithin(x, Delta, f, d2) && f != Invalid && std::sqrt(d2) < r.D)
     {
       r.F = f;
       r.D = std::sqrt(d2);
@@ -106,14 +106,14 @@ VInfo Remesher::queryNear(const Vec3& x, int hint, int hint2, int hint3, bool ex
 // is certified afterwards), so no exact query.
 Vec3 Remesher::projectToInput(const Vec3& x, int hint, int hint2, int hint3, int* found) const
 {
-  VInfo i = queryNear(x, hint, hint2, hint3, false);
+  InputDistance i = queryNear(x, hint, hint2, hint3, false);
   if (found)
     *found = i.F;
   if (i.F == Invalid)
     return x;
-  const auto& t = InT[i.F];
+  const auto& t = InputTris[i.F];
   Vec3 q;
-  closestOnTriangle(x, InP[t[0]], InP[t[1]], InP[t[2]], q);
+  closestOnTriangle(x, InputPoints[t[0]], InputPoints[t[1]], InputPoints[t[2]], q);
   return q;
 }
 } // namespace detail

@@ -9,6 +9,8 @@
 
 #include "ebrRemesher.h"
 #include "ebrBoundGeometry.h"
+#include "ebrCertificateStore.h"
+#include "ebrCrossingGrid.h"
 #include "ebrIntersection.h"
 #include "ebrMesh.h"
 #include "ebrProposal.h"
@@ -16,6 +18,7 @@
 #include "ebrTaskLanes.h"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -32,33 +35,50 @@ class Remesher
 public:
   Remesher(const std::vector<Vec3>& pts, const std::vector<std::array<int, 3>>& tris,
     const ClosestPointQuery& q, const Options& opt, Result& res)
-    : InP(pts)
-    , InT(tris)
-    , Q(q)
+    : InputPoints(pts)
+    , InputTris(tris)
+    , Query(q)
     , Opt(opt)
     , Res(res)
-    , S(res.stats)
+    , Statistics(res.stats)
   {
   }
 
   bool run();
-  double meshMinAngle() const // (over the faces of M; 180 without faces)
+  double meshMinAngle() const // (over the faces of Remesh; 180 without faces)
   {
     double m = 180;
-    for (int f = 0; f < M.faceCapacity(); ++f)
-      if (!M.isDeletedFace(f))
+    for (int f = 0; f < Remesh.faceCapacity(); ++f)
+      if (!Remesh.isDeletedFace(f))
         m = std::min(m, faceMinAngle(f));
     return m;
   }
   bool anyFaceBelowTheta() const
   {
-    for (int f = 0; f < M.faceCapacity(); ++f)
-      if (!M.isDeletedFace(f) && faceMinAngle(f) < Theta)
+    for (int f = 0; f < Remesh.faceCapacity(); ++f)
+      if (!Remesh.isDeletedFace(f) && faceMinAngle(f) < Theta)
         return true;
     return false;
   }
 
 private:
+  // ---- the driver (ebrDriver.cxx)
+  bool checkOptions();
+  void startLanes();
+  void setProgressRange(double lo, double hi);
+  void tracePhase(const char* what);
+  std::chrono::steady_clock::time_point TraceLast;
+  struct StartOfAnglePass
+  {
+    Mesh Surface;
+    CertificateStore::Snapshot Certificates;
+    double MinAngle = 180;
+  };
+  std::unique_ptr<StartOfAnglePass> snapshotStart() const;
+  void returnToStart(StartOfAnglePass& start);
+  void escalate();
+  void addWarnings();
+
   // ---- phases
   bool setUp();
   void indexInput();
@@ -76,7 +96,7 @@ private:
     if (!MarkChanges)
       return;
     if (static_cast<int>(Changed.size()) <= v)
-      Changed.resize(M.vertexCapacity(), 0);
+      Changed.resize(Remesh.vertexCapacity(), 0);
     Changed[v] = 1;
   }
   enum class Scope
@@ -106,7 +126,7 @@ private:
   {
     if (v == p.Moved)
       return p.MovedPos;
-    return M.position(v);
+    return Remesh.position(v);
   }
   Vec3 faceNormal(int f) const;
   double faceMinAngle(int f) const;
@@ -132,7 +152,7 @@ private:
   /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
   /// place of the remesh the decision looked at beyond the proposal's own faces.
   bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
-  bool certify(const Proposal& p, Certificate& c) { return certify(p, c, Op[0]); }
+  bool certify(const Proposal& p, Certificate& c) { return certify(p, c, DecideScratch[0]); }
   void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
   bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
@@ -149,12 +169,12 @@ private:
   // ---- error measure
   // Exact distance to the input through the query (the locator). The query is the caller's and
   // need not be thread-safe: with several threads, one calls it at a time (lockQuery()).
-  VInfo queryPoint(const Vec3& x) const
+  InputDistance queryPoint(const Vec3& x) const
   {
-    VInfo r;
+    InputDistance r;
     double d2;
     auto lock = lockQuery();
-    Q.closest(x, r.F, d2);
+    Query.closest(x, r.F, d2);
     r.D = std::sqrt(d2);
     return r;
   }
@@ -169,14 +189,14 @@ private:
   // comes out near the bound (where a missed closer face would cost a rejection) or there is no hint,
   // the exact query decides.
   // `lane`: the thread's scratch (Scratch).
-  VInfo queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid,
+  InputDistance queryNear(const Vec3& x, int hint, int hint2 = Invalid, int hint3 = Invalid,
     bool exactIfFar = true, int lane = 0) const;
-  double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const VInfo& ia,
-    const VInfo& ib, const VInfo& ic, double limit, double tol, int lane = 0) const;
+  double boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const InputDistance& ia,
+    const InputDistance& ib, const InputDistance& ic, double limit, double tol, int lane = 0) const;
   struct RPiece
   {
     Vec3 Q[3];
-    VInfo I[3];
+    InputDistance I[3];
     int Depth;
     double Lower, Upper;
   };
@@ -192,7 +212,7 @@ private:
   };
 
   void evalRemeshPiece(RPiece& pc, double limit, double tol, int lane) const;
-  double prismBound(const Vec3 q[3], const VInfo ci[3], double stop, int lane) const;
+  double prismBound(const Vec3 q[3], const InputDistance ci[3], double stop, int lane) const;
   // What the bounds work in, one per thread (certify() runs its bounds as tasks on several), with
   // their counters (summed for the trace).
   struct alignas(64) Scratch // (a cache line of its own: each thread writes its counters often)
@@ -216,11 +236,11 @@ private:
     int VRowBase = -1;
     long long ICalls = 0, ISplits = 0, IEntries = 0, IExact = 0, IFans = 0, IFanWins = 0, ILocal = 0;
   };
-  mutable std::vector<Scratch> Sc = std::vector<Scratch>(1);
+  mutable std::vector<Scratch> BoundScratch = std::vector<Scratch>(1);
   long long isum(long long Scratch::*m) const
   {
     long long n = 0;
-    for (const auto& x : Sc)
+    for (const auto& x : BoundScratch)
       n += x.*m;
     return n;
   }
@@ -229,7 +249,7 @@ private:
   std::atomic<int> VRowCounter{ 0 };
   /// `vrow`: with sharedRows, the certify() call's stamp of its rows (OpScratch::VRow).
   /// `keep` (if given): the box of the faces a proposal replaces, where face t's
-  /// old certificate (InErr[t], InWit[t]) held before it. A piece farther than InErr[t] from that
+  /// old certificate (Certs.inputBound(t), Certs.witnesses(t)) held before it. A piece farther than Certs.inputBound(t) from that
   /// box keeps its old bound unrefined (a kept piece) and `*kept` is set: the caller must then add
   /// t's old witnesses that stay (see certifyInputFace()).
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
@@ -246,25 +266,23 @@ private:
   void pushEdgesAround(int v);
   bool reportProgress(double f);
 
-  const std::vector<Vec3>& InP;
-  const std::vector<std::array<int, 3>>& InT;
-  const ClosestPointQuery& Q;
+  const std::vector<Vec3>& InputPoints;
+  const std::vector<std::array<int, 3>>& InputTris;
+  const ClosestPointQuery& Query;
   Options Opt;
   Result& Res;
-  Stats& S;
+  Stats& Statistics;
 
-  Mesh M;
+  Mesh Remesh;
   double Delta = 0;
   double Theta = 0;
   std::vector<std::array<int, 3>> InAdj;
   std::vector<int> InVFStart, InVF; // input vertex -> faces (compressed rows)
   std::vector<Vec3> InCenter;       // input triangle bounding spheres
   std::vector<double> InRadius;
-  std::vector<VInfo> VI;
-  std::vector<double> FErr;
-  std::vector<std::vector<int>> InWit;
-  std::vector<double> InErr;
-  std::vector<std::vector<int>> Refs;
+  // Both directed bounds of the remesh, per face, vertex and input face (ebrCertificateStore.h):
+  // changed only by commit() and the split, through the store's own commit paths.
+  CertificateStore Certs;
 
   MinHeap FaceHeap, EdgeHeap;
   std::vector<int> Queued; // per face: the version it waits in FaceHeap with, or -1
@@ -289,7 +307,7 @@ private:
     if (v >= static_cast<int>(SplitCause.size()) || SplitCause[v] == Invalid)
       return false;
     const int f = SplitCause[v];
-    return !M.isDeletedFace(f) && faceMinAngle(f) < Theta;
+    return !Remesh.isDeletedFace(f) && faceMinAngle(f) < Theta;
   }
   long long Ops = 0, MaxOps = 0;
   int MaxV = 0;
@@ -299,18 +317,8 @@ private:
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
   double ProgressLo = 0, ProgressHi = 1;
 
-  // Uniform hash grid of the remesh faces' bounding boxes, for the self-intersection constraint.
-  // (An unordered map is fine here: it only answers "is there a crossing face", never an order.)
-  double GridH = 1;
-  Vec3 GridO = Vec3::Zero();
-  std::unordered_map<uint64_t, std::vector<int>> Grid;
-  std::vector<std::vector<uint64_t>> GridKeys; // per face, the cells it is in
-  void gridCells(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
-  void gridInsert(int f);
-  void gridRebuild();
-  double GridExtent = 1;
-  int GridFaces = 0;
-  void gridRemove(int f);
+  // The remesh faces' boxes in a hash grid, for the no-crossing constraint (ebrCrossingGrid.h).
+  CrossingGrid Grid;
   struct CrossScratch;
   bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
   bool crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const;
@@ -318,9 +326,9 @@ private:
   // (trianglesMeet()): the test of crossedBefore() and oldPairCrossed().
   bool facesMet(int f, int g, double eps, double tol, bool proper) const
   {
-    auto fv = M.faceVertices(f), gv = M.faceVertices(g);
-    const Vec3 tp[3] = { M.position(fv[0]), M.position(fv[1]), M.position(fv[2]) };
-    const Vec3 up[3] = { M.position(gv[0]), M.position(gv[1]), M.position(gv[2]) };
+    auto fv = Remesh.faceVertices(f), gv = Remesh.faceVertices(g);
+    const Vec3 tp[3] = { Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]) };
+    const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
     return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
   }
   bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const;
@@ -332,7 +340,7 @@ private:
     int n = 0;
     for (int u : a)
       for (int w : b)
-        n += M.sameSurfaceVertex(u, w) ? 1 : 0;
+        n += Remesh.sameSurfaceVertex(u, w) ? 1 : 0;
     return n;
   }
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
@@ -353,7 +361,7 @@ private:
   };
 
   // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),
-  // one per thread that decides: Op[0] is the calling thread's, which every operator uses; the
+  // one per thread that decides: DecideScratch[0] is the calling thread's, which every operator uses; the
   // others serve the batches of collapsePass(), anglePass() and finalRelocation() (decideBatch()),
   // where each lane decides operators of its own (Inline: the certify() tasks of such a decision
   // run on its own lane, Lane, and on the other lanes once they have nothing left to decide). The
@@ -389,44 +397,44 @@ private:
         InStamp.resize(inputFaces, 0);
     }
   };
-  std::vector<OpScratch> Op = std::vector<OpScratch>(1);
+  std::vector<OpScratch> DecideScratch = std::vector<OpScratch>(1);
   long long osum(long long OpScratch::*m) const
   {
     long long n = 0;
-    for (const auto& x : Op)
+    for (const auto& x : DecideScratch)
       n += x.*m;
     return n;
   }
   double osec(int k) const
   {
     double t = 0;
-    for (const auto& x : Op)
+    for (const auto& x : DecideScratch)
       t += x.PhaseSec[k];
     return t;
   }
   void addFace(Box& b, int f) const
   {
-    for (int v : M.faceVertices(f))
-      b.add(M.position(v));
+    for (int v : Remesh.faceVertices(f))
+      b.add(Remesh.position(v));
   }
   void addInputFace(Box& b, int t) const
   {
-    for (int v : InT[t])
-      b.add(InP[v]);
+    for (int v : InputTris[t])
+      b.add(InputPoints[v]);
   }
   // Adds every vertex of the faces around v0 and v1 (v1 may be Invalid) and every neighbour of
   // those: the corners of the faces around v0, v1 and around their neighbours.
   void addTwoRings(int v0, int v1, OpScratch& x, Box& b) const
   {
-    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), static_cast<int>(InputTris.size()));
     const int seen = ++x.ScreenStampNow; // (the stamp of the ring's vertices)
     for (int v : { v0, v1 })
     {
       if (v == Invalid)
         continue;
-      M.vertexFaces(v, x.TmpFaces);
+      Remesh.vertexFaces(v, x.TmpFaces);
       for (int f : x.TmpFaces)
-        for (int u : M.faceVertices(f))
+        for (int u : Remesh.faceVertices(f))
           if (x.ScreenStamp[u] != seen)
           {
             x.ScreenStamp[u] = seen;
@@ -435,10 +443,10 @@ private:
     }
     for (int u : x.Ring)
     {
-      b.add(M.position(u));
-      M.outgoing(u, x.TmpFaces);
+      b.add(Remesh.position(u));
+      Remesh.outgoing(u, x.TmpFaces);
       for (int o : x.TmpFaces)
-        b.add(M.position(M.to(o)));
+        b.add(Remesh.position(Remesh.to(o)));
     }
     x.Ring.clear();
   }
@@ -447,10 +455,10 @@ private:
   {
     for (int v : { v0, v1 })
     {
-      b.add(M.position(v));
-      M.outgoing(v, tmp);
+      b.add(Remesh.position(v));
+      Remesh.outgoing(v, tmp);
       for (int o : tmp)
-        b.add(M.position(M.to(o)));
+        b.add(Remesh.position(Remesh.to(o)));
     }
   }
   // What an operator changes, for the boxes of collapsePass() and finalRelocation(): the corners
@@ -524,7 +532,7 @@ private:
     std::atomic<int> taken{ 0 }, deciding{ 0 };
     const int lanes = Lanes->lanes();
     Lanes->run(lanes, [&](int, int lane) {
-      OpScratch& x = Op[lane];
+      OpScratch& x = DecideScratch[lane];
       {
         struct InlineScope
         {
@@ -572,7 +580,7 @@ private:
       decideBatch(n, decided, decide);
     else
       for (int i = 0; i < n; ++i)
-        decided[i] = decide(i, Op[0]) ? 2 : 1;
+        decided[i] = decide(i, DecideScratch[0]) ? 2 : 1;
   }
 
   // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()), a flip
@@ -587,36 +595,36 @@ private:
     Certificate Cert;
     Box Read; // with tracking: every place of the remesh the decision read
   };
-  Decision CQ; // (tryCollapse(), tryRelocate(), relocateForQuality(): one at a time)
-  // The batches of collapsePass(), anglePass() and finalRelocation(): at most Batch edges, faces or
-  // vertices decided at once, chosen among the next Lookahead * Batch; their decisions; the boxes
+  Decision OneDecision; // (tryCollapse(), tryRelocate(), relocateForQuality(): one at a time)
+  // The batches of collapsePass(), anglePass() and finalRelocation(): at most BatchSize edges, faces or
+  // vertices decided at once, chosen among the next BatchLookahead * BatchSize; their decisions; the boxes
   // of what each operator made in a batch changed; the queue entries set aside.
-  static constexpr int Batch = 16, Lookahead = 3;
-  Decision CB[Batch];
+  static constexpr int BatchSize = 16, BatchLookahead = 3;
+  Decision BatchDecision[BatchSize];
   std::vector<Box> Wrote;
-  HeapEntry Aside[Lookahead * Batch];
-  // Whether the footprint b meets none of the batch's first n footprints (CB[k].Read, which the
+  HeapEntry Aside[BatchLookahead * BatchSize];
+  // Whether the footprint b meets none of the batch's first n footprints (BatchDecision[k].Read, which the
   // decisions start from).
   bool apartFromBatch(const Box& b, int n) const
   {
     for (int k = 0; k < n; ++k)
-      if (CB[k].Read.meets(b))
+      if (BatchDecision[k].Read.meets(b))
         return false;
     return true;
   }
-  // Whether the decision CB[i] is still the one it would be now: no box of what the batch's
+  // Whether the decision BatchDecision[i] is still the one it would be now: no box of what the batch's
   // operators made so far meets the box of what it read.
   bool stillHolds(int i) const
   {
     for (const Box& w : Wrote)
-      if (w.meets(CB[i].Read))
+      if (w.meets(BatchDecision[i].Read))
         return false;
     return true;
   }
   // Whether collapsePass(), anglePass() and finalRelocation() decide batches (on one lane too: the
   // batches make the result, so every lane count has them). Not with seams: a seam vertex's copies
   // are read through the link condition, which the boxes do not follow.
-  bool Batches = false;
+  bool UseBatches = false;
   bool queryCollapse(int h, double alpha, bool simplifying, OpScratch& x, Decision& q, bool track);
   /// `wrote` (if given) grows by what the operator changes (addChanged()).
   int actCollapse(Decision& q, Box* wrote);

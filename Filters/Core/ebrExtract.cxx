@@ -13,27 +13,27 @@ namespace detail
 // reported errors are the certificates refined to 5% of delta (unrefined after an abort).
 void Remesher::extract()
 {
-  std::vector<int> map(M.vertexCapacity(), Invalid);
-  std::vector<int> origMap(InP.size(), Invalid);
+  std::vector<int> map(Remesh.vertexCapacity(), Invalid);
+  std::vector<int> origMap(InputPoints.size(), Invalid);
   Res.points.clear();
-  for (int v = 0; v < M.vertexCapacity(); ++v)
+  for (int v = 0; v < Remesh.vertexCapacity(); ++v)
   {
-    if (M.isDeletedVertex(v) || M.isIsolated(v))
+    if (Remesh.isDeletedVertex(v) || Remesh.isIsolated(v))
       continue;
-    int o = M.originalVertex(v);
-    if (M.isLocked(v) && o >= 0)
+    int o = Remesh.originalVertex(v);
+    if (Remesh.isLocked(v) && o >= 0)
     {
       if (origMap[o] == Invalid)
       {
         origMap[o] = static_cast<int>(Res.points.size());
-        Res.points.push_back(M.position(v));
+        Res.points.push_back(Remesh.position(v));
       }
       map[v] = origMap[o];
     }
     else
     {
       map[v] = static_cast<int>(Res.points.size());
-      Res.points.push_back(M.position(v));
+      Res.points.push_back(Remesh.position(v));
     }
   }
   const double tol = 0.05 * Delta;
@@ -43,8 +43,8 @@ void Remesher::extract()
   Res.faceError.clear();
   // remesh -> input: each face's certificate refined to tol, as tasks (each writes its own entry)
   std::vector<int> live;
-  for (int f = 0; f < M.faceCapacity(); ++f)
-    if (!M.isDeletedFace(f))
+  for (int f = 0; f < Remesh.faceCapacity(); ++f)
+    if (!Remesh.isDeletedFace(f))
       live.push_back(f);
   std::vector<double> refined(live.size());
   {
@@ -54,13 +54,13 @@ void Remesher::extract()
       for (int k = j * FacesPerTask; k < std::min(n, (j + 1) * FacesPerTask); ++k)
       {
         const int f = live[k];
-        auto fv = M.faceVertices(f);
+        auto fv = Remesh.faceVertices(f);
         // after an abort the certificates are reported as they stand (valid, less tight):
         // refining them would cost as much as a phase on a large mesh
-        double e = FErr[f];
+        double e = Certs.faceBound(f);
         if (!Aborted)
-          e = std::min(e, boundRemeshTriangle(M.position(fv[0]), M.position(fv[1]), M.position(fv[2]),
-            VI[fv[0]], VI[fv[1]], VI[fv[2]], Inf, tol, lane));
+          e = std::min(e, boundRemeshTriangle(Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]),
+            Certs.vertex(fv[0]), Certs.vertex(fv[1]), Certs.vertex(fv[2]), Inf, tol, lane));
         refined[k] = e;
       }
       return true;
@@ -69,7 +69,7 @@ void Remesher::extract()
   for (size_t k = 0; k < live.size(); ++k)
   {
     const int f = live[k];
-    auto fv = M.faceVertices(f);
+    auto fv = Remesh.faceVertices(f);
     Res.triangles.push_back({ map[fv[0]], map[fv[1]], map[fv[2]] });
     double a = faceMinAngle(f);
     Res.faceMinAngle.push_back(a);
@@ -78,7 +78,7 @@ void Remesher::extract()
     Res.faceError.push_back(e);
     r2i = std::max(r2i, e);
     if (a < Theta - 1e-9)
-      ++S.facesBelowMinAngle;
+      ++Statistics.facesBelowMinAngle;
   }
   // input -> remesh: tighten the certificates against their witnesses and their neighbours, largest
   // first. Only the maximum is reported, and a face whose certificate is already at most the
@@ -86,37 +86,37 @@ void Remesher::extract()
   double i2r = 0;
   std::vector<Cand> cands;
   std::vector<int> wit;
-  std::vector<int> order(InT.size());
-  for (size_t t = 0; t < InT.size(); ++t)
+  std::vector<int> order(InputTris.size());
+  for (size_t t = 0; t < InputTris.size(); ++t)
     order[t] = static_cast<int>(t);
   std::sort(order.begin(), order.end(),
-    [&](int a, int b) { return InErr[a] > InErr[b] || (InErr[a] == InErr[b] && a < b); });
+    [&](int a, int b) { return Certs.inputBound(a) > Certs.inputBound(b) || (Certs.inputBound(a) == Certs.inputBound(b) && a < b); });
   for (int t : order)
   {
     if (Aborted)
     {
-      i2r = std::max(i2r, InErr[t]);
+      i2r = std::max(i2r, Certs.inputBound(t));
       continue;
     }
-    if (InErr[t] <= i2r)
+    if (Certs.inputBound(t) <= i2r)
       break;
     cands.clear();
-    OpScratch& x = Op[0];
-    x.fit(M.faceCapacity(), M.vertexCapacity(), static_cast<int>(InT.size()));
+    OpScratch& x = DecideScratch[0];
+    x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), static_cast<int>(InputTris.size()));
     ++x.FaceStampNow;
-    for (int w : InWit[t])
-      for (int v : M.faceVertices(w))
+    for (int w : Certs.witnesses(t))
+      for (int v : Remesh.faceVertices(w))
         addFacesAround(v, x.FaceStampNow, cands, x);
     double b = boundInputTriangle(t, cands, Inf, tol, wit, 0);
-    i2r = std::max(i2r, std::min(b, InErr[t]));
+    i2r = std::max(i2r, std::min(b, Certs.inputBound(t)));
   }
-  S.outputVertices = static_cast<int>(Res.points.size());
-  S.outputFaces = static_cast<int>(Res.triangles.size());
-  S.outputMinAngle = Res.triangles.empty() ? 0 : omin;
-  S.maxErrorRemeshToInput = r2i;
-  S.maxErrorInputToRemesh = i2r;
-  S.maxError = std::max(r2i, i2r);
-  S.reachedMinAngle = S.facesBelowMinAngle == 0;
+  Statistics.outputVertices = static_cast<int>(Res.points.size());
+  Statistics.outputFaces = static_cast<int>(Res.triangles.size());
+  Statistics.outputMinAngle = Res.triangles.empty() ? 0 : omin;
+  Statistics.maxErrorRemeshToInput = r2i;
+  Statistics.maxErrorInputToRemesh = i2r;
+  Statistics.maxError = std::max(r2i, i2r);
+  Statistics.reachedMinAngle = Statistics.facesBelowMinAngle == 0;
 }
 } // namespace detail
 } // namespace ebr

@@ -67,23 +67,23 @@ void Remesher::finalRelocation(Scope scope)
   if (scope == Scope::WhereChanged)
   {
     take = Changed;
-    take.resize(M.vertexCapacity(), 0);
+    take.resize(Remesh.vertexCapacity(), 0);
   }
   else if (local)
   {
-    take.assign(M.vertexCapacity(), 0);
+    take.assign(Remesh.vertexCapacity(), 0);
     for (int k : Survivors)
-      if (!M.isDeletedVertex(k) && !M.isIsolated(k))
+      if (!Remesh.isDeletedVertex(k) && !Remesh.isIsolated(k))
       {
         take[k] = 1;
-        M.outgoing(k, TmpOut);
+        Remesh.outgoing(k, TmpOut);
         for (int h : TmpOut)
-          take[M.to(h)] = 1;
+          take[Remesh.to(h)] = 1;
       }
   }
-  for (int v = 0; v < M.vertexCapacity(); ++v)
+  for (int v = 0; v < Remesh.vertexCapacity(); ++v)
   {
-    if (M.isDeletedVertex(v) || M.isIsolated(v) || M.isLocked(v) || (local && !take[v]))
+    if (Remesh.isDeletedVertex(v) || Remesh.isIsolated(v) || Remesh.isLocked(v) || (local && !take[v]))
       continue;
     order.emplace_back(ringMinAngle(v), v);
   }
@@ -91,9 +91,9 @@ void Remesher::finalRelocation(Scope scope)
   size_t end = 0; // (the vertices with an angle below 60 degrees)
   while (end < order.size() && order[end].first < 60.0 - 1e-9)
     ++end;
-  // Batches (Batches, as collapsePass() makes them): from the first vertex of the order not yet
-  // done, the next ones whose footprints (the boxes of their two rings) are apart, at most Batch
-  // of them among Lookahead * Batch, are decided against the mesh as it is now (on every lane).
+  // Batches (with UseBatches, as collapsePass() makes them): from the first vertex of the order not yet
+  // done, the next ones whose footprints (the boxes of their two rings) are apart, at most BatchSize
+  // of them among BatchLookahead * BatchSize, are decided against the mesh as it is now (on every lane).
   // Then, in the order, a decision is kept (its vertex done) if the box of what it read meets none
   // of the boxes of what the relocations made before it in the batch changed: then it is the
   // decision that vertex would get after those. A vertex whose decision is not kept is decided
@@ -113,34 +113,34 @@ void Remesher::finalRelocation(Scope scope)
         return;
       report = first + 256;
     }
-    if (!Batches)
+    if (!UseBatches)
     {
       if (relocateForQuality(order[first].second, 0.1))
-        ++S.finalRelocations;
+        ++Statistics.finalRelocations;
       done[first] = 1;
       continue;
     }
-    size_t sel[Batch];
+    size_t sel[BatchSize];
     int nw = 0, looked = 0;
-    for (size_t j = first; j < end && nw < Batch && looked < Lookahead * Batch; ++j)
+    for (size_t j = first; j < end && nw < BatchSize && looked < BatchLookahead * BatchSize; ++j)
     {
       if (done[j])
         continue;
       ++looked;
       const int v = order[j].second;
       Box b;
-      addTwoRings(v, Invalid, Op[0], b);
+      addTwoRings(v, Invalid, DecideScratch[0], b);
       if (apartFromBatch(b, nw))
       {
-        CB[nw].Read = b;
+        BatchDecision[nw].Read = b;
         sel[nw++] = j;
       }
     }
-    int decided[Batch] = {};
+    int decided[BatchSize] = {};
     if (nw > 1)
       ++BatchesRun;
     auto decide = [&](int k, OpScratch& x) {
-      return queryRelocation(order[sel[k]].second, 0.1, x, CB[k], k > 0);
+      return queryRelocation(order[sel[k]].second, 0.1, x, BatchDecision[k], k > 0);
     };
     decideAll(nw, decided, decide);
     Wrote.clear();
@@ -154,8 +154,8 @@ void Remesher::finalRelocation(Scope scope)
       if (decided[k] == 2)
       {
         Wrote.emplace_back();
-        actRelocation(CB[k], &Wrote.back());
-        ++S.finalRelocations;
+        actRelocation(BatchDecision[k], &Wrote.back());
+        ++Statistics.finalRelocations;
       }
     }
   }

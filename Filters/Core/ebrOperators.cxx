@@ -13,8 +13,8 @@ namespace detail
 // Geometry helpers
 Vec3 Remesher::faceNormal(int f) const
 {
-  auto v = M.faceVertices(f);
-  const Vec3 &a = M.position(v[0]), &b = M.position(v[1]), &c = M.position(v[2]);
+  auto v = Remesh.faceVertices(f);
+  const Vec3 &a = Remesh.position(v[0]), &b = Remesh.position(v[1]), &c = Remesh.position(v[2]);
   Vec3 n = (b - a).cross(c - a);
   double l = n.norm();
   return l > 0 ? Vec3(n / l) : Vec3(Vec3::Zero());
@@ -22,13 +22,13 @@ Vec3 Remesher::faceNormal(int f) const
 
 double Remesher::faceMinAngle(int f) const
 {
-  auto v = M.faceVertices(f);
-  return minAngle(M.position(v[0]), M.position(v[1]), M.position(v[2]));
+  auto v = Remesh.faceVertices(f);
+  return minAngle(Remesh.position(v[0]), Remesh.position(v[1]), Remesh.position(v[2]));
 }
 
 double Remesher::ringMinAngle(int v, std::vector<int>& tmp) const
 {
-  M.vertexFaces(v, tmp);
+  Remesh.vertexFaces(v, tmp);
   double m = 180;
   for (int f : tmp)
     m = std::min(m, faceMinAngle(f));
@@ -70,13 +70,13 @@ bool Remesher::checkGeometry(const Proposal& p, double& newMin) const
 void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<int>& tmp) const
 {
   p.clear();
-  const int v0 = M.from(h), v1 = M.to(h);
-  const int fl = M.face(h), fr = M.face(Mesh::twin(h));
+  const int v0 = Remesh.from(h), v1 = Remesh.to(h);
+  const int fl = Remesh.face(h), fr = Remesh.face(Mesh::twin(h));
   p.Moved = v1;
   p.MovedPos = at;
-  M.vertexFaces(v0, tmp);
+  Remesh.vertexFaces(v0, tmp);
   p.OldFaces = tmp;
-  M.vertexFaces(v1, tmp);
+  Remesh.vertexFaces(v1, tmp);
   for (int f : tmp)
     if (f != fl && f != fr)
       p.OldFaces.push_back(f);
@@ -84,7 +84,7 @@ void Remesher::proposeCollapse(int h, const Vec3& at, Proposal& p, std::vector<i
   {
     if (f == fl || f == fr)
       continue;
-    auto fv = M.faceVertices(f);
+    auto fv = Remesh.faceVertices(f);
     NewTri t;
     t.Id = f;
     for (int k = 0; k < 3; ++k)
@@ -112,11 +112,11 @@ void Remesher::proposeRelocation(int v, const Vec3& at, Proposal& p, std::vector
   p.clear();
   p.Moved = v;
   p.MovedPos = at;
-  M.vertexFaces(v, tmp);
+  Remesh.vertexFaces(v, tmp);
   p.OldFaces = tmp;
   for (int f : p.OldFaces)
   {
-    auto fv = M.faceVertices(f);
+    auto fv = Remesh.faceVertices(f);
     NewTri t;
     t.Id = f;
     for (int k = 0; k < 3; ++k)
@@ -131,9 +131,9 @@ void Remesher::proposeFlip(int e, Proposal& p) const
 {
   p.clear();
   const int a0 = 2 * e, b0 = a0 ^ 1;
-  const int va = M.from(a0), vb = M.to(a0);
-  const int vc = M.to(M.next(a0)), vd = M.to(M.next(b0));
-  const int fa = M.face(a0), fb = M.face(b0);
+  const int va = Remesh.from(a0), vb = Remesh.to(a0);
+  const int vc = Remesh.to(Remesh.next(a0)), vd = Remesh.to(Remesh.next(b0));
+  const int fa = Remesh.face(a0), fb = Remesh.face(b0);
   p.OldFaces = { fa, fb };
   Vec3 na = faceNormal(fa), nb = faceNormal(fb);
   p.Tris.push_back({ fa, { vd, vc, va }, { na, nb } });
@@ -148,8 +148,8 @@ void Remesher::proposeFlip(int e, Proposal& p) const
 // (quality: the new patch must beat it); in simplification the guard angle applies instead.
 int Remesher::tryCollapse(int h, double alpha, bool simplifying)
 {
-  Decision& q = CQ;
-  if (!queryCollapse(h, alpha, simplifying, Op[0], q, false))
+  Decision& q = OneDecision;
+  if (!queryCollapse(h, alpha, simplifying, DecideScratch[0], q, false))
     return Invalid;
   return actCollapse(q, nullptr);
 }
@@ -165,11 +165,11 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
   if (track)
   {
     // the faces whose queue entries protect the edge's vertices (the coarsening's quality rule)
-    for (int v : { M.from(h), M.to(h) })
-      if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !M.isDeletedFace(SplitCause[v]))
+    for (int v : { Remesh.from(h), Remesh.to(h) })
+      if (v < static_cast<int>(SplitCause.size()) && SplitCause[v] != Invalid && !Remesh.isDeletedFace(SplitCause[v]))
         addFace(q.Read, SplitCause[v]);
   }
-  const int va = M.from(h), vb = M.to(h);
+  const int va = Remesh.from(h), vb = Remesh.to(h);
   struct Try
   {
     int H;
@@ -178,15 +178,15 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
   Try tries[6];
   bool free[6]; // the survivor may move off the tried position (not locked, not a boundary pin)
   int n = 0;
-  const bool ba = M.isBoundaryVertex(va), bb = M.isBoundaryVertex(vb);
-  const Vec3 pa = M.position(va), pb = M.position(vb), mid = 0.5 * (pa + pb);
+  const bool ba = Remesh.isBoundaryVertex(va), bb = Remesh.isBoundaryVertex(vb);
+  const Vec3 pa = Remesh.position(va), pb = Remesh.position(vb), mid = 0.5 * (pa + pb);
   for (int dir = 0; dir < 2; ++dir)
   {
     const int hh = dir == 0 ? h : Mesh::twin(h);
-    const int rm = M.from(hh), keep = M.to(hh);
-    if (!M.isCollapseOk(hh))
+    const int rm = Remesh.from(hh), keep = Remesh.to(hh);
+    if (!Remesh.isCollapseOk(hh))
       continue;
-    const Vec3 pk = M.position(keep), pr = M.position(rm);
+    const Vec3 pk = Remesh.position(keep), pr = Remesh.position(rm);
     const bool brm = rm == va ? ba : bb, bkeep = keep == va ? ba : bb;
     // both directions lead to the same mesh for the same position: try each position once
     auto add = [&](const Vec3& at, bool movable) {
@@ -196,7 +196,7 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
       free[n] = movable;
       tries[n++] = { hh, at };
     };
-    if (M.isLocked(keep) || (bkeep && !brm))
+    if (Remesh.isLocked(keep) || (bkeep && !brm))
       add(pk, false);
     else if (brm && !bkeep)
       add(pr, false);
@@ -225,7 +225,7 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
       return newMin >= oldMin;
     }
     double need = alpha;
-    const int a = M.from(hh), b = M.to(hh);
+    const int a = Remesh.from(hh), b = Remesh.to(hh);
     if (protectedBySplit(a) || protectedBySplit(b))
       return false;
     if (a < static_cast<int>(SplitFloor.size()))
@@ -276,18 +276,18 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
 // `wrote`, that box grows by every place of the remesh the collapse changes.
 int Remesher::actCollapse(Decision& q, Box* wrote)
 {
-  const int keep = M.to(q.H);
+  const int keep = Remesh.to(q.H);
   recordChange(wrote, q.P, q.Cert); // (before the collapse: the old faces' corners)
-  M.collapse(q.H);
-  M.setPosition(keep, q.At);
+  Remesh.collapse(q.H);
+  Remesh.setPosition(keep, q.At);
   commit(q.P, q.Cert);
   return keep;
 }
 
 bool Remesher::tryFlip(int e, double margin)
 {
-  Decision& q = CQ;
-  if (!queryFlip(e, margin, Op[0], q, false))
+  Decision& q = OneDecision;
+  if (!queryFlip(e, margin, DecideScratch[0], q, false))
     return false;
   actFlip(q, nullptr);
   return true;
@@ -300,7 +300,7 @@ bool Remesher::tryFlip(int e, double margin)
 // holds.
 bool Remesher::queryFlip(int e, double margin, OpScratch& x, Decision& q, bool track)
 {
-  if (!Opt.allowFlips || !M.isFlipOk(e))
+  if (!Opt.allowFlips || !Remesh.isFlipOk(e))
     return false;
   // (seam edges are boundary edges of the cut mesh: isFlipOk refuses them)
   proposeFlip(e, q.P);
@@ -318,17 +318,17 @@ bool Remesher::queryFlip(int e, double margin, OpScratch& x, Decision& q, bool t
 void Remesher::actFlip(Decision& q, Box* wrote)
 {
   recordChange(wrote, q.P, q.Cert);
-  M.flip(q.E);
+  Remesh.flip(q.E);
   commit(q.P, q.Cert);
-  ++S.flips;
+  ++Statistics.flips;
 }
 
 bool Remesher::tryRelocate(int v, const Vec3& target, double requiredMin)
 {
-  if (M.isLocked(v) || M.isIsolated(v))
+  if (Remesh.isLocked(v) || Remesh.isIsolated(v))
     return false;
-  Decision& q = CQ;
-  if (!queryRelocationTo(v, target, requiredMin, Op[0], q, false))
+  Decision& q = OneDecision;
+  if (!queryRelocationTo(v, target, requiredMin, DecideScratch[0], q, false))
     return false;
   actRelocation(q, nullptr);
   return true;
@@ -356,8 +356,8 @@ bool Remesher::queryRelocationTo(int v, const Vec3& target, double requiredMin, 
 // projected onto the input, then halfway there; must raise the ring's min angle by `margin`.
 bool Remesher::relocateForQuality(int v, double margin)
 {
-  Decision& q = CQ;
-  if (!queryRelocation(v, margin, Op[0], q, false))
+  Decision& q = OneDecision;
+  if (!queryRelocation(v, margin, DecideScratch[0], q, false))
     return false;
   actRelocation(q, nullptr);
   return true;
@@ -369,22 +369,22 @@ bool Remesher::relocateForQuality(int v, double margin)
 // the remesh it reads.
 bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, bool track)
 {
-  if (M.isLocked(v) || M.isIsolated(v))
+  if (Remesh.isLocked(v) || Remesh.isIsolated(v))
     return false;
-  M.outgoing(v, x.Ring);
+  Remesh.outgoing(v, x.Ring);
   Vec3 c = Vec3::Zero();
   int n = 0;
-  if (M.isBoundaryVertex(v))
+  if (Remesh.isBoundaryVertex(v))
   {
-    const int h = M.halfedge(v);
-    c = M.position(M.to(h)) + M.position(M.from(M.prev(h)));
+    const int h = Remesh.halfedge(v);
+    c = Remesh.position(Remesh.to(h)) + Remesh.position(Remesh.from(Remesh.prev(h)));
     n = 2;
   }
   else
   {
     for (int h : x.Ring)
     {
-      c += M.position(M.to(h));
+      c += Remesh.position(Remesh.to(h));
       ++n;
     }
   }
@@ -393,8 +393,8 @@ bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, 
     return false;
   c /= n;
   const double oldMin = ringMinAngle(v, x.TmpFaces);
-  const Vec3 pv = M.position(v);
-  const Vec3 target = projectToInput(c, VI[v].F);
+  const Vec3 pv = Remesh.position(v);
+  const Vec3 target = projectToInput(c, Certs.vertex(v).F);
   for (double w : { 1.0, 0.5 })
     if (queryRelocationTo(v, pv + w * (target - pv), oldMin + margin, x, q, track))
       return true;
@@ -404,9 +404,9 @@ bool Remesher::queryRelocation(int v, double margin, OpScratch& x, Decision& q, 
 void Remesher::actRelocation(Decision& q, Box* wrote)
 {
   recordChange(wrote, q.P, q.Cert); // (before the move: the vertex's old place)
-  M.setPosition(q.V, q.At);
+  Remesh.setPosition(q.V, q.At);
   for (int f : q.P.OldFaces)
-    M.touchFace(f);
+    Remesh.touchFace(f);
   commit(q.P, q.Cert);
 }
 
@@ -417,7 +417,7 @@ Vec3 Remesher::fidelityTarget(const Proposal& p) const
 {
   const int v = p.Moved;
   Vec3 x = p.MovedPos;
-  const int hint = VI[v].F;
+  const int hint = Certs.vertex(v).F;
   // The input face each sample's projection landed on: the second iteration's samples are near the
   // first's, so their descents start there. In the first, a sample on a triangle also starts from
   // the triangle's other corners' faces (the moved vertex may have come from far: a collapse).
@@ -449,7 +449,7 @@ Vec3 Remesher::fidelityTarget(const Proposal& p) const
         {
           o += pos(p, t.V[j]);
           if (no < 2)
-            other[no++] = VI[t.V[j]].F;
+            other[no++] = Certs.vertex(t.V[j]).F;
         }
         else
           ++own;
@@ -467,13 +467,13 @@ Vec3 Remesher::fidelityTarget(const Proposal& p) const
 
 bool Remesher::optimizeVertex(int v, double floorAngle)
 {
-  if (M.isLocked(v) || M.isIsolated(v))
+  if (Remesh.isLocked(v) || Remesh.isIsolated(v))
     return false;
   Proposal p;
-  proposeRelocation(v, M.position(v), p);
+  proposeRelocation(v, Remesh.position(v), p);
   const double oldMin = oldMinAngle(p);
   const Vec3 x = fidelityTarget(p);
-  if ((x - M.position(v)).norm() < 1e-3 * Delta)
+  if ((x - Remesh.position(v)).norm() < 1e-3 * Delta)
     return false;
   return tryRelocate(v, x, std::min(floorAngle, oldMin));
 }
@@ -485,13 +485,13 @@ void Remesher::flipAround(int v)
 {
   if (!Opt.allowFlips)
     return;
-  M.outgoing(v, TmpOut);
+  Remesh.outgoing(v, TmpOut);
   std::vector<int> opp;
   for (int h : TmpOut)
-    if (!M.isBoundaryHalfedge(h))
-      opp.push_back(Mesh::edge(M.next(h)));
+    if (!Remesh.isBoundaryHalfedge(h))
+      opp.push_back(Mesh::edge(Remesh.next(h)));
   for (int e : opp)
-    if (!M.isDeletedEdge(e) && tryFlip(e, 1e-3))
+    if (!Remesh.isDeletedEdge(e) && tryFlip(e, 1e-3))
       ;
 }
 } // namespace detail

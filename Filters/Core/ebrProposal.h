@@ -24,6 +24,21 @@ namespace detail
 constexpr int PieceBudget = 2048;
 constexpr double CertificationMargin = 1e-3;
 
+// A candidate's reference (Candidate::Ref, Certificate::Witnesses): an existing face id (>= 0), or
+// the k-th triangle of the proposal (Proposal::Tris[k]), which gets its face id when it is made.
+constexpr int newTriangleRef(int k)
+{
+  return -k - 1;
+}
+constexpr bool isNewTriangleRef(int ref)
+{
+  return ref < 0;
+}
+constexpr int newTriangleIndex(int ref)
+{
+  return -ref - 1;
+}
+
 struct NewTri
 {
   int Id;     // the existing face id it keeps (collapses, flips and relocations append no face)
@@ -45,7 +60,7 @@ struct Proposal
   }
 };
 
-struct VInfo
+struct InputDistance
 {
   double D = 0; // distance to the input (exact, from the query)
   int F = Invalid; // closest input triangle
@@ -55,7 +70,7 @@ struct VInfo
 struct Cand
 {
   Vec3 A, B, C;
-  int Ref; // >= 0 existing face id, < 0 -(k+1) index into Proposal::Tris
+  int Ref; // an existing face id, or a new triangle (newTriangleRef())
   Vec3 Center = Vec3::Zero();
   double Radius = 0; // bounding sphere, to skip candidates that cannot be within the bound
   PreparedTriangle T; // for the many distance evaluations of one certificate
@@ -78,8 +93,8 @@ struct Certificate
   std::vector<double> TriBound;            // per Proposal::Tris, remesh-to-input bound
   std::vector<int> Affected;               // input faces re-certified
   std::vector<double> AffectedBound;       // their bounds
-  std::vector<std::vector<int>> Witnesses; // their witness refs (Cand::Ref convention)
-  VInfo MovedInfo;
+  std::vector<std::vector<int>> Witnesses; // their witnesses (candidate references: newTriangleRef())
+  InputDistance MovedInfo;
 };
 } // namespace detail
 } // namespace ebr

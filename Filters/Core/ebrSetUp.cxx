@@ -15,7 +15,7 @@ namespace detail
 // their bounding spheres, the crossing grid's origin and extent.
 void Remesher::indexInput()
 {
-  const int nt = static_cast<int>(InT.size());
+  const int nt = static_cast<int>(InputTris.size());
   // input face adjacency across edges (manifold: at most one neighbour per edge)
   InAdj.assign(nt, { Invalid, Invalid, Invalid });
   {
@@ -24,10 +24,10 @@ void Remesher::indexInput()
     for (int f = 0; f < nt; ++f)
       for (int k = 0; k < 3; ++k)
       {
-        int a = InT[f][k], b = InT[f][(k + 1) % 3];
+        int a = InputTris[f][k], b = InputTris[f][(k + 1) % 3];
         uses.push_back({ std::min(a, b), std::max(a, b), f, k });
       }
-    sortByLeadingKey(uses, static_cast<int>(InP.size()), [](const std::array<int, 4>& u) { return u[0]; });
+    sortByLeadingKey(uses, static_cast<int>(InputPoints.size()), [](const std::array<int, 4>& u) { return u[0]; });
     for (size_t i = 0; i + 1 < uses.size(); ++i)
       if (uses[i][0] == uses[i + 1][0] && uses[i][1] == uses[i + 1][1])
       {
@@ -35,43 +35,42 @@ void Remesher::indexInput()
         InAdj[uses[i + 1][2]][uses[i + 1][3]] = uses[i][2];
       }
   }
-  InVFStart.assign(InP.size() + 1, 0);
-  for (const auto& t : InT)
+  InVFStart.assign(InputPoints.size() + 1, 0);
+  for (const auto& t : InputTris)
     for (int v : t)
       ++InVFStart[v + 1];
-  for (size_t i = 0; i < InP.size(); ++i)
+  for (size_t i = 0; i < InputPoints.size(); ++i)
     InVFStart[i + 1] += InVFStart[i];
   InVF.assign(InVFStart.back(), 0);
   {
     std::vector<int> fill(InVFStart.begin(), InVFStart.end() - 1);
     for (int f = 0; f < nt; ++f)
-      for (int v : InT[f])
+      for (int v : InputTris[f])
         InVF[fill[v]++] = f;
   }
   InTri.resize(nt);
   for (int f = 0; f < nt; ++f)
-    InTri[f] = PreparedTriangle(InP[InT[f][0]], InP[InT[f][1]], InP[InT[f][2]]);
+    InTri[f] = PreparedTriangle(InputPoints[InputTris[f][0]], InputPoints[InputTris[f][1]], InputPoints[InputTris[f][2]]);
   InCenter.resize(nt);
   InRadius.resize(nt);
   for (int f = 0; f < nt; ++f)
   {
-    const Vec3 &a = InP[InT[f][0]], &b = InP[InT[f][1]], &c = InP[InT[f][2]];
+    const Vec3 &a = InputPoints[InputTris[f][0]], &b = InputPoints[InputTris[f][1]], &c = InputPoints[InputTris[f][2]];
     InCenter[f] = (a + b + c) / 3.0;
     InRadius[f] = std::sqrt(std::max({ (a - InCenter[f]).squaredNorm(),
       (b - InCenter[f]).squaredNorm(), (c - InCenter[f]).squaredNorm() }));
   }
   if (nt > 0)
   {
-    Vec3 lo = InP[InT[0][0]], hi = lo;
-    for (const auto& t : InT)
+    Vec3 lo = InputPoints[InputTris[0][0]], hi = lo;
+    for (const auto& t : InputTris)
       for (int v : t)
       {
-        lo = lo.cwiseMin(InP[v]);
-        hi = hi.cwiseMax(InP[v]);
+        lo = lo.cwiseMin(InputPoints[v]);
+        hi = hi.cwiseMax(InputPoints[v]);
       }
-    // (the crossing grid's cell follows the remesh's mean edge length: gridRebuild())
-    GridO = lo;
-    GridExtent = (hi - lo).maxCoeff();
+    // (the crossing grid's cell follows the remesh's mean edge length: CrossingGrid::rebuild())
+    Grid.setFrame(lo, (hi - lo).maxCoeff());
   }
 }
 
@@ -82,15 +81,15 @@ bool Remesher::setUp()
   // the certificate arithmetic many times over, and lets an independent checker working at 1e-6 of
   // the diagonal decide "within the bound" instead of "undecided".
   Delta = Opt.maxError * (1.0 - CertificationMargin);
-  S.inputFaces = static_cast<int>(InT.size());
+  Statistics.inputFaces = static_cast<int>(InputTris.size());
   // The half-edge copy, the input's own structures and the query's (a locator) do not depend on
   // each other: three tasks, the longest first.
   Mesh::BuildReport rep;
   Lanes->run(3, [&](int j, int) {
     if (j == 0)
-      rep = M.fromTriangles(InP, InT);
+      rep = Remesh.fromTriangles(InputPoints, InputTris);
     else if (j == 1)
-      Q.prepare();
+      Query.prepare();
     else
       indexInput();
     return true;
@@ -108,18 +107,18 @@ bool Remesher::setUp()
   {
     // seam copies are one input vertex
     std::vector<int> orig;
-    for (int v = 0; v < M.vertexCapacity(); ++v)
-      orig.push_back(M.originalVertex(v));
+    for (int v = 0; v < Remesh.vertexCapacity(); ++v)
+      orig.push_back(Remesh.originalVertex(v));
     std::sort(orig.begin(), orig.end());
-    S.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
+    Statistics.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
   }
-  S.seamEdges = rep.seamEdges;
-  S.reorientedFaces = rep.reorientedFaces;
+  Statistics.seamEdges = rep.seamEdges;
+  Statistics.reorientedFaces = rep.reorientedFaces;
   {
     bool copies = false;
-    for (int v = 0; v < M.vertexCapacity() && !copies; ++v)
-      copies = M.nextCopy(v) != v;
-    Batches = !copies;
+    for (int v = 0; v < Remesh.vertexCapacity() && !copies; ++v)
+      copies = Remesh.nextCopy(v) != v;
+    UseBatches = !copies;
   }
   if (rep.seamEdges > 0)
   {
@@ -134,32 +133,16 @@ bool Remesher::setUp()
     w << rep.reorientedFaces << " input face(s) were re-oriented to agree with their neighbours";
     Res.warnings.push_back(w.str());
   }
-  const int nt = static_cast<int>(InT.size());
+  const int nt = static_cast<int>(InputTris.size());
   // every mesh face is a copy of input face with the same id
-  FErr.assign(M.faceCapacity(), 0.0);
-  Refs.assign(M.faceCapacity(), {});
-  InWit.assign(nt, {});
-  InErr.assign(nt, 0.0);
-  for (int f = 0; f < nt; ++f)
-  {
-    InWit[f].push_back(f);
-    Refs[f].push_back(f);
-  }
-  VI.assign(M.vertexCapacity(), VInfo());
-  for (int v = 0; v < M.vertexCapacity(); ++v)
-  {
-    M.vertexFaces(v, TmpFaces);
-    VI[v].D = 0;
-    VI[v].F = TmpFaces.empty() ? Invalid : TmpFaces[0];
-  }
-  for (auto& x : Sc)
+  Certs.start(Remesh, nt);
+  for (auto& x : BoundScratch)
     x.PatchStamp.assign(nt, 0);
-  for (auto& x : Op)
-    x.fit(M.faceCapacity(), M.vertexCapacity(), nt);
-  GridKeys.assign(M.faceCapacity(), {});
-  gridRebuild();
-  S.inputMinAngle = nt > 0 ? meshMinAngle() : 0;
-  MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * S.inputVertices + 1000;
+  for (auto& x : DecideScratch)
+    x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), nt);
+  Grid.rebuild(Remesh);
+  Statistics.inputMinAngle = nt > 0 ? meshMinAngle() : 0;
+  MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * Statistics.inputVertices + 1000;
   MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;
   return true;
 }
