@@ -30,4 +30,5 @@ set(ebr_core_header_names
   ebrQueue.h
   ebrCrossingGrid.h
   ebrCertificateStore.h
+  ebrBatches.h
   ebrDriver.h)

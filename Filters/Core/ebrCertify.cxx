@@ -155,7 +155,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
       cpuRelax(spins);
     return state == 2;
   };
-  SharedBatch shared; // (an inline decision's tasks, open to the other lane: decideBatch())
+  SharedTasks shared; // (an inline decision's tasks, open to the other lane: decideBatch())
   auto task = [&](int j, int lane) {
     const int k = oneLane ? j : (j == 0 ? nt - 1 : j - 1); // (k: the one-lane order)
     if (k < nr)

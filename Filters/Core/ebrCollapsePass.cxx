@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // Phase 2 (simplification) and the coarsening of phase 4: collapse passes, shortest edge first.
-#include "ebrDriver.h"
+#include "ebrBatches.h"
 
 
 namespace ebr
@@ -171,7 +171,7 @@ void Remesher::collapsePass(bool simplifying)
         made(keep);
       continue;
     }
-    int decided[BatchSize] = {}; // 1 no collapse, 2 a collapse
+    Verdict decided[BatchSize] = {};
     ++BatchesRun;
     auto decide = [&](int i, OpScratch& x) {
       return queryCollapse(2 * win[i].Id, alpha, simplifying, x, BatchDecision[i], i > 0);
@@ -189,7 +189,7 @@ void Remesher::collapsePass(bool simplifying)
       }
       if (i > 0)
         ++LaterKept;
-      if (decided[i] == 2)
+      if (decided[i] == Verdict::Accepted)
       {
         Wrote.emplace_back();
         made(actCollapse(BatchDecision[i], &Wrote.back()));

@@ -106,6 +106,31 @@ private:
     WhereChanged     // the vertices markChanged() marked
   };
   void anglePass();
+  // A face taken from the angle pass's queue: its entry, smallest angle, shortest edge (the
+  // halfedge opposite the smallest angle) and what its decision found: a collapse of H, a flip of
+  // the edge of FlipH, a relocation of V, or none of them (then its split runs).
+  enum class CheapOperator : signed char
+  {
+    None,
+    Collapse,
+    Flip,
+    Relocation
+  };
+  struct AngleJob
+  {
+    HeapEntry En;
+    double Alpha;
+    int H;
+    CheapOperator Kind;
+    int FlipH, V;
+  };
+  int selectAngleBatch(AngleJob* jobs);
+  struct Decision;
+  struct OpScratch;
+  bool decideCheapOperator(AngleJob& j, Decision& q, OpScratch& x, bool track);
+  bool isSharpBoundaryCorner(int apex);
+  void treatFace(AngleJob& j, Decision& q, Box& wrote);
+  void requeueAround(const int touched[3], int f);
   void finishingPasses(double lo, double hi);
   void finalRelocation(Scope scope);
   void extract();
@@ -135,20 +160,6 @@ private:
   double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
   double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }
   struct OpScratch;
-  // An axis-aligned box, closed: two boxes that share a point meet.
-  struct Box
-  {
-    Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
-    void add(const Vec3& p)
-    {
-      Lo = Lo.cwiseMin(p);
-      Hi = Hi.cwiseMax(p);
-    }
-    bool meets(const Box& o) const
-    {
-      return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
-    }
-  };
   /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
   /// place of the remesh the decision looked at beyond the proposal's own faces.
   bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
@@ -478,110 +489,23 @@ private:
           addFace(b, r);
     }
   }
-  // The tasks of one certify() call of a batch's decision (OpScratch::Inline), which its lane
-  // puts on the Board for the other lane to take some of. Each task writes its own results, as
-  // with TaskLanes, so who ran which does not change what the call decides.
-  struct SharedBatch
-  {
-    const void* Object = nullptr;
-    bool (*Call)(const void*, int, int) = nullptr;
-    int N = 0;
-    std::atomic<int> Next{ 0 }, Done{ 0 };
-    std::atomic<bool> Failed{ false };
-    std::exception_ptr Error; // (the first a task threw; written once, under ErrorLock)
-    std::atomic<bool> ErrorLock{ false };
-    // Takes and runs tasks until none is left; after a failure the rest are only counted.
-    void drain(int lane)
-    {
-      for (;;)
-      {
-        const int j = Next.fetch_add(1);
-        if (j >= N)
-          return;
-        if (!Failed.load())
-        {
-          try
-          {
-            if (!Call(Object, j, lane))
-              Failed = true;
-          }
-          catch (...)
-          {
-            if (!ErrorLock.exchange(true))
-              Error = std::current_exception();
-            Failed = true;
-          }
-        }
-        Done.fetch_add(1);
-      }
-    }
-  };
   // Per lane: the batch it has open (or null), and how many other lanes are looking at it (the
   // lane closes it, then waits for them to leave, before the batch goes out of scope).
-  std::atomic<SharedBatch*> Board[MaxThreads] = {};
+  std::atomic<SharedTasks*> Board[MaxThreads] = {};
   std::atomic<int> Helping[MaxThreads] = {};
 
-  // Decides items 0...n-1 of a batch on every lane, each decision alone on its lane (OpScratch
-  // Inline): a lane takes the next item not taken until none is left, then helps with the
-  // certificate tasks of the other lanes' decisions until those are done too. decided[i]: 1 no,
-  // 2 yes. (Which lane decides what changes nothing: a decision reads the mesh, which no decision
-  // writes, and writes its own Decision and its lane's scratch.)
-  template <class F>
-  void decideBatch(int n, int* decided, const F& decide)
+  // The batches' decisions (ebrBatches.h): decideAll() decides items 0...n-1 of a batch, with
+  // several lanes and items by decideBatch(), else in order on this thread.
+  enum class Verdict : signed char
   {
-    std::atomic<int> taken{ 0 }, deciding{ 0 };
-    const int lanes = Lanes->lanes();
-    Lanes->run(lanes, [&](int, int lane) {
-      OpScratch& x = DecideScratch[lane];
-      {
-        struct InlineScope
-        {
-          bool& Flag;
-          std::atomic<int>& Count;
-          ~InlineScope()
-          {
-            Flag = false;
-            Count.fetch_sub(1);
-          }
-        } scope{ x.Inline, deciding };
-        deciding.fetch_add(1);
-        x.Inline = true; // (no task batches of its own: every lane is deciding)
-        for (int i; (i = taken.fetch_add(1)) < n;)
-          decided[i] = decide(i, x) ? 2 : 1;
-      }
-      for (int spins = 0; deciding.load() > 0; ++spins)
-      {
-        bool helped = false;
-        for (int other = 0; other < lanes; ++other)
-        {
-          if (other == lane)
-            continue;
-          Helping[other].fetch_add(1);
-          if (SharedBatch* b = Board[other].load())
-          {
-            b->drain(lane);
-            helped = true;
-          }
-          Helping[other].fetch_sub(1);
-        }
-        if (!helped)
-          cpuRelax(spins);
-      }
-      return true;
-    });
-  }
-
-  // Decides items 0...n-1 of a batch: with several lanes and items by decideBatch(), else in
-  // order on this thread.
+    Undecided,
+    Rejected, // no operator passed every constraint
+    Accepted  // the Decision holds an operator to make
+  };
   template <class F>
-  void decideAll(int n, int* decided, const F& decide)
-  {
-    if (n > 1 && Lanes->lanes() > 1)
-      decideBatch(n, decided, decide);
-    else
-      for (int i = 0; i < n; ++i)
-        decided[i] = decide(i, DecideScratch[0]) ? 2 : 1;
-  }
+  void decideBatch(int n, Verdict* decided, const F& decide);
+  template <class F>
+  void decideAll(int n, Verdict* decided, const F& decide);
 
   // An operator decided but not yet made: a collapse (queryCollapse(), actCollapse()), a flip
   // (queryFlip(), actFlip()) or a relocation (queryRelocation(), actRelocation()).

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // Phase 4: coarsening and final relocation.
-#include "ebrDriver.h"
+#include "ebrBatches.h"
 
 
 namespace ebr
@@ -136,7 +136,7 @@ void Remesher::finalRelocation(Scope scope)
         sel[nw++] = j;
       }
     }
-    int decided[BatchSize] = {};
+    Verdict decided[BatchSize] = {};
     if (nw > 1)
       ++BatchesRun;
     auto decide = [&](int k, OpScratch& x) {
@@ -151,7 +151,7 @@ void Remesher::finalRelocation(Scope scope)
       if (k > 0)
         ++LaterKept;
       done[sel[k]] = 1;
-      if (decided[k] == 2)
+      if (decided[k] == Verdict::Accepted)
       {
         Wrote.emplace_back();
         actRelocation(BatchDecision[k], &Wrote.back());

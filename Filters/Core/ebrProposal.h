@@ -18,6 +18,21 @@ namespace ebr
 {
 namespace detail
 {
+// An axis-aligned box, closed: two boxes that share a point meet.
+struct Box
+{
+  Vec3 Lo = Vec3::Constant(Inf), Hi = Vec3::Constant(-Inf);
+  void add(const Vec3& p)
+  {
+    Lo = Lo.cwiseMin(p);
+    Hi = Hi.cwiseMax(p);
+  }
+  bool meets(const Box& o) const
+  {
+    return !((Lo.array() > o.Hi.array()).any() || (Hi.array() < o.Lo.array()).any());
+  }
+};
+
 // Most bisections one triangle's certificate may use. Refinement concentrates where the bound is tight
 // (along a fold or a split line), so a deep limit stays cheap; a triangle that needs more is not
 // certified, which only costs a rejected operator.

@@ -198,6 +198,44 @@ private:
   std::mutex Mx;
   std::condition_variable Cv;
 };
+// The tasks of one certify() call of a batch's decision (Remesher's OpScratch::Inline),
+// which its lane puts on the Board for the other lane to take some of. Each task writes its own results, as
+// with TaskLanes, so who ran which does not change what the call decides.
+struct SharedTasks
+{
+  const void* Object = nullptr;
+  bool (*Call)(const void*, int, int) = nullptr;
+  int N = 0;
+  std::atomic<int> Next{ 0 }, Done{ 0 };
+  std::atomic<bool> Failed{ false };
+  std::exception_ptr Error; // (the first a task threw; written once, under ErrorLock)
+  std::atomic<bool> ErrorLock{ false };
+  // Takes and runs tasks until none is left; after a failure the rest are only counted.
+  void drain(int lane)
+  {
+    for (;;)
+    {
+      const int j = Next.fetch_add(1);
+      if (j >= N)
+        return;
+      if (!Failed.load())
+      {
+        try
+        {
+          if (!Call(Object, j, lane))
+            Failed = true;
+        }
+        catch (...)
+        {
+          if (!ErrorLock.exchange(true))
+            Error = std::current_exception();
+          Failed = true;
+        }
+      }
+      Done.fetch_add(1);
+    }
+  }
+};
 } // namespace detail
 } // namespace ebr
 
