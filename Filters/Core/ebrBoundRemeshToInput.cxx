@@ -281,19 +281,5 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
   }
 }
 
-// Input-to-remesh: the same two bounds with the roles swapped, against a candidate set of remesh
-// triangles (a subset of the remesh: distances to it can only be larger, the safe side), best first
-// as above. The witnesses are the candidates the final frontier's bounds rest on.
-//
-// Each piece keeps its own candidate subset, with the candidates' distances at its three corners.
-// A candidate is dropped from a piece (and so from all its sub-pieces) once its distance is provably
-// above the limit everywhere on the piece: smallest corner entry minus the cover radius (the
-// distance to a triangle is 1-Lipschitz, and every point of the piece is within the cover radius of
-// a corner). Such a candidate cannot make any decision there: a piece is certified only by entries
-// at or below the limit, and where a corner's nearest candidate is above the limit the violation
-// is proven whichever candidates are kept. So which pieces are certified, hence the decision and,
-// on success, the bound and the witnesses, are those of the full candidate set (only the value
-// returned for a failure may differ), and a piece costs its local candidates, not all of them (an
-// input face under hundreds of small remesh faces was measured at 2 million entries per
 } // namespace detail
 } // namespace ebr

@@ -266,6 +266,7 @@ private:
   double boundInputTriangle(int t, const std::vector<Cand>& cands, double limit, double tol,
     std::vector<int>& witnesses, int lane, bool sharedRows = false, int vrow = 0,
     const Box* keep = nullptr, bool* kept = nullptr);
+  struct InputFaceBounder; // (ebrBoundInputToRemesh.cxx)
   double inputDistanceTo(const Vec3& x, int tri) const { return std::sqrt(InTri[tri].closest(x)); }
   std::vector<PreparedTriangle> InTri; // the input triangles, prepared for closest-point queries
   /// `hint2`, `hint3`: more faces to start from (or Invalid); `found` (if given): the face the
