@@ -23,12 +23,13 @@ void Remesher::addFacesAround(int v, int stamp, std::vector<Cand>& out, OpScratc
 }
 
 // Fidelity constraint of a proposal: every new triangle and every input face whose certificate
-// names a removed or changed face must be certified within delta.
+// names a removed or changed face must be certified within delta, and no new triangle may cross
+// another face. The steps, cheapest first: the moved vertex, the screening points, then the bounds
+// and the crossing test as tasks.
 bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read)
 {
   ++x.CertifyCalls;
   x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), static_cast<int>(InputTris.size()));
-  const int lane0 = x.Lane; // (the deciding thread's lane: its queries' scratch)
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
   auto lap = [&](int k) {
@@ -46,7 +47,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   // of a certificate that succeeds is written)
   if (p.Moved != Invalid)
   {
-    c.MovedInfo = queryNear(p.MovedPos, Certs.vertex(p.Moved).F, Invalid, Invalid, true, lane0);
+    c.MovedInfo = queryNear(p.MovedPos, Certs.vertex(p.Moved).F, Invalid, Invalid, true, x.Lane);
     if (c.MovedInfo.D > Delta)
     {
       ++x.FailVertex;
@@ -55,22 +56,36 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
     }
   }
   lap(0);
-  auto info = [&](int v) -> const InputDistance& {
-    if (v == p.Moved)
-      return c.MovedInfo;
-    return Certs.vertex(v);
-  };
-  // Screening: a point of a new triangle farther than delta from the input disproves the proposal.
-  // Centroids and edge midpoints find most violations before any certificate is refined.
-  // An edge away from the moved vertex is an edge of a face the proposal replaces, whose
-  // certificate already bounds it; an edge at the moved vertex is tested once, though two new
-  // triangles share it. (Every proposal with a moved vertex, a collapse or a relocation, makes only
-  // triangles at that vertex.)
+  if (!passesScreening(p, c, x))
+  {
+    ++x.FailScreen;
+    lap(1);
+    return false;
+  }
+  lap(1);
+  collectAffectedInputFaces(p, c, x, read);
+  bool crossHit = false;
+  const bool ok = runCertificateTasks(p, c, x, crossHit);
+  lap(2);
+  if (!ok)
+    countFailure(c, crossHit, x);
+  return ok;
+}
+
+// Screening: a point of a new triangle farther than delta from the input disproves the proposal.
+// Centroids and edge midpoints find most violations before any certificate is refined.
+// An edge away from the moved vertex is an edge of a face the proposal replaces, whose
+// certificate already bounds it; an edge at the moved vertex is tested once, though two new
+// triangles share it. (Every proposal with a moved vertex, a collapse or a relocation, makes only
+// triangles at that vertex.)
+bool Remesher::passesScreening(const Proposal& p, const Certificate& c, OpScratch& x) const
+{
+  const int lane0 = x.Lane; // (the deciding thread's lane: its queries' scratch)
   ++x.ScreenStampNow;
   for (const auto& t : p.Tris)
   {
     const Vec3 a = pos(p, t.V[0]), b = pos(p, t.V[1]), c3 = pos(p, t.V[2]);
-    const int ha = info(t.V[0]).F, hb = info(t.V[1]).F, hc = info(t.V[2]).F;
+    const int ha = cornerInfo(p, c, t.V[0]).F, hb = cornerInfo(p, c, t.V[1]).F, hc = cornerInfo(p, c, t.V[2]).F;
     // (exact where a local answer would reject: local-only screening was measured to reject enough
     // good collapses to cost 45% more vertices on the lion head)
     bool far = queryNear((a + b + c3) / 3.0, ha, hb, hc, true, lane0).D > Delta;
@@ -86,17 +101,18 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
           continue;
         x.ScreenStamp[other] = x.ScreenStampNow;
       }
-      far = queryNear(0.5 * (pos(p, u) + pos(p, w)), info(u).F, info(w).F, Invalid, true, lane0).D > Delta;
+      far = queryNear(0.5 * (pos(p, u) + pos(p, w)), cornerInfo(p, c, u).F, cornerInfo(p, c, w).F, Invalid, true, lane0).D > Delta;
     }
     if (far)
-    {
-      ++x.FailScreen;
-      lap(1);
       return false;
-    }
   }
-  lap(1);
-  // input -> remesh: the input faces whose witnesses are removed or changed
+  return true;
+}
+
+// The input faces whose witnesses the proposal removes or changes (c.Affected); `read` (if given)
+// grows by what their certificates read: those faces and their witnesses.
+void Remesher::collectAffectedInputFaces(const Proposal& p, Certificate& c, OpScratch& x, Box* read) const
+{
   ++x.InStampNow;
   for (int f : p.OldFaces)
   {
@@ -120,20 +136,24 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
         addFace(*read, w);
     }
   }
-  // What is left are independent bounds and tests: each new triangle against the input (remesh to
-  // input), each affected input face against the candidates, and the global geometry test (no
-  // crossing). They run as tasks (TaskLanes, Options::threads); each writes its own slot of the
-  // certificate, so the decision and the certificate do not depend on the number of threads or on
-  // which thread ran what. A failed task fails the proposal; the tasks not started then are skipped.
-  // (A bound is accepted only where it is <= delta: a NaN bound rejects.)
-  // The input faces' candidates are made by the first task that needs them (the others wait).
-  // Task order: on one thread the cheap failures first (triangles, input faces, crossing); on
-  // more, the longest tasks first for the balance (crossing, triangles, input faces, these
-  // InputFacesPerTask to a task, most being quick).
+}
+
+// What is left are independent bounds and tests: each new triangle against the input (remesh to
+// input), each affected input face against the candidates, and the global geometry test (no
+// crossing). They run as tasks (TaskLanes, Options::threads); each writes its own slot of the
+// certificate, so the decision and the certificate do not depend on the number of threads or on
+// which thread ran what. A failed task fails the proposal; the tasks not started then are skipped.
+// (A bound is accepted only where it is <= delta: a NaN bound rejects.)
+// The input faces' candidates are made by the first task that needs them (the others wait).
+// Task order: on one thread the cheap failures first (triangles, input faces, crossing); on
+// more, the longest tasks first for the balance (crossing, triangles, input faces, these
+// InputFacesPerTask to a task, most being quick).
+bool Remesher::runCertificateTasks(const Proposal& p, Certificate& c, OpScratch& x, bool& crossHit)
+{
+  const int lane0 = x.Lane;
   const int nr = static_cast<int>(p.Tris.size()), na = static_cast<int>(c.Affected.size());
   const int nc = (na + InputFacesPerTask - 1) / InputFacesPerTask, nt = nr + nc + 1;
   const bool oneLane = x.Inline || Lanes->lanes() == 1;
-  bool crossHit = false;
   std::atomic<int> prepared{ 0 }; // 0 not yet, 1 being made, 2 made, 3 failed (threw)
   auto prepare = [&]() {
     int state = prepared.load();
@@ -162,7 +182,7 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
     {
       const auto& t = p.Tris[k];
       c.TriBound[k] = boundRemeshTriangle(pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]),
-        info(t.V[0]), info(t.V[1]), info(t.V[2]), Delta, Inf, lane);
+        cornerInfo(p, c, t.V[0]), cornerInfo(p, c, t.V[1]), cornerInfo(p, c, t.V[2]), Delta, Inf, lane);
       return c.TriBound[k] <= Delta;
     }
     if (k < nr + nc)
@@ -197,24 +217,24 @@ bool Remesher::certify(const Proposal& p, Certificate& c, OpScratch& x, Box* rea
   }
   else
     ok = Lanes->run(nt, task);
-  lap(2);
-  if (!ok)
-  {
-    // (for the trace: the first kind, in the one-lane order, of the tests that ran and failed; on
-    // several lanes more than one may have)
-    bool r2i = false, i2r = false;
-    for (double b : c.TriBound)
-      r2i = r2i || b > Delta;
-    for (double b : c.AffectedBound)
-      i2r = i2r || b > Delta;
-    if (r2i)
-      ++x.FailR2I;
-    else if (i2r)
-      ++x.FailI2R;
-    else if (crossHit)
-      ++x.FailCrossing;
-  }
   return ok;
+}
+
+// For the trace: the first kind, in the one-lane order, of the tests that ran and failed (on
+// several lanes more than one may have).
+void Remesher::countFailure(const Certificate& c, bool crossHit, OpScratch& x) const
+{
+  bool r2i = false, i2r = false;
+  for (double b : c.TriBound)
+    r2i = r2i || b > Delta;
+  for (double b : c.AffectedBound)
+    i2r = i2r || b > Delta;
+  if (r2i)
+    ++x.FailR2I;
+  else if (i2r)
+    ++x.FailI2R;
+  else if (crossHit)
+    ++x.FailCrossing;
 }
 
 // Input-to-remesh part of certify(), in its first input-face task: the candidates of the affected

@@ -165,6 +165,14 @@ private:
   bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
   bool certify(const Proposal& p, Certificate& c) { return certify(p, c, DecideScratch[0]); }
   void prepareInputFaces(const Proposal& p, Certificate& c, OpScratch& x);
+  const InputDistance& cornerInfo(const Proposal& p, const Certificate& c, int v) const
+  {
+    return v == p.Moved ? c.MovedInfo : Certs.vertex(v);
+  }
+  bool passesScreening(const Proposal& p, const Certificate& c, OpScratch& x) const;
+  void collectAffectedInputFaces(const Proposal& p, Certificate& c, OpScratch& x, Box* read) const;
+  bool runCertificateTasks(const Proposal& p, Certificate& c, OpScratch& x, bool& crossHit);
+  void countFailure(const Certificate& c, bool crossHit, OpScratch& x) const;
   bool certifyInputFace(const Proposal& p, Certificate& c, int i, int lane, OpScratch& x);
   static constexpr int InputFacesPerTask = 4;
   static constexpr size_t LocalWitnesses = 32; // (certifyInputFace())
