@@ -4,6 +4,7 @@ set(ebr_core_dir "${CMAKE_CURRENT_LIST_DIR}")
 set(ebr_core_source_names
   ebrRemesher.cxx
   ebrMesh.cxx
+  ebrMeshBuild.cxx
   ebrDriver.cxx
   ebrSetUp.cxx
   ebrDistanceToInput.cxx

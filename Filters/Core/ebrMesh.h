@@ -212,6 +212,13 @@ public:
   const std::vector<int>& lastNewFaces() const { return LastNewFaces; }
 
 private:
+  // the steps of fromTriangles() that make the mesh (ebrMeshBuild.cxx)
+  template <class Copies>
+  std::vector<int> buildVertices(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
+    Copies& copies, const std::vector<uint8_t>& seamEdge);
+  bool buildHalfedges(
+    const std::vector<std::array<int, 3>>& tris, const std::vector<int>& cornerVertex, BuildReport& rep);
+  void linkBoundaries();
   int newVertex(const Vec3& p, int orig);
   int newEdge(int a, int b);
   int newFace();
@@ -235,6 +242,9 @@ private:
   std::vector<int> LastNewFaces;
   int NumV = 0, NumF = 0, NumE = 0;
 };
+/// Removes triangles that repeat a vertex index (they have no area); returns how many were removed.
+/// Mesh::fromTriangles() leaves them out the same way and counts them (BuildReport::degenerateFaces).
+int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris);
 } // namespace ebr
 
 #endif

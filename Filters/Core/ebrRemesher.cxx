@@ -54,19 +54,6 @@ void BruteForceQuery::closest(const Vec3& p, int& triangle, double& dist2) const
   }
 }
 
-int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris)
-{
-  size_t w = 0;
-  for (size_t i = 0; i < tris.size(); ++i)
-  {
-    const auto& t = tris[i];
-    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
-      tris[w++] = t;
-  }
-  int removed = static_cast<int>(tris.size() - w);
-  tris.resize(w);
-  return removed;
-}
 
 
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,

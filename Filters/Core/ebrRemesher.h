@@ -234,8 +234,8 @@ constexpr double MinDiagonal = 1e-50;
 Result remesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
   const ClosestPointQuery& query, const Options& options);
 
-/// Removes triangles that repeat a vertex index (they have no area); returns how many were removed.
-int dropRepeatedVertexFaces(std::vector<std::array<int, 3>>& tris);
+// (dropRepeatedVertexFaces(), the one clean-up remesh() asks of its caller, is in ebrMesh.h: the
+// mesh's own construction uses it.)
 } // namespace ebr
 
 #endif
