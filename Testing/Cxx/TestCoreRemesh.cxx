@@ -5,7 +5,9 @@
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
+#include "ebrBoundGeometry.h"
 #include "ebrGeometry.h"
+#include "ebrIntersection.h"
 #include "ebrMesh.h"
 #include "ebrRemesher.h"
 
