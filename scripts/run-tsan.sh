@@ -16,16 +16,23 @@ build=${1:-"$here/build-tsan"}
 
 sh "$here/scripts/setup.sh" --packages-only
 mkdir -p "$build"
-core=$(echo "$here"/Filters/Core/*.cxx) # (every source of the VTK-free core)
 flags="-std=c++17 -O1 -g -ffp-contract=off -fsanitize=thread -I$here/Filters/Core -I/usr/include/eigen3 -pthread"
 echo "run-tsan: compiling in $build"
+# the core's sources once (every file of Filters/Core), two at a time, then the three programs
+mkdir -p "$build/core"
+# shellcheck disable=SC2086
+ls "$here"/Filters/Core/*.cxx | xargs -P 2 -I{} sh -c 'g++ '"$flags"' -c "{}" -o "'"$build"'/core/$(basename "{}" .cxx).o"'
+core=$(echo "$build"/core/*.o)
 # shellcheck disable=SC2086
 g++ $flags $core "$here/Testing/Cxx/TestCoreRemesh.cxx" -o "$build/TestCoreRemesh"
+# shellcheck disable=SC2086
+g++ $flags $core "$here/Testing/Cxx/TestCoreParts.cxx" -o "$build/TestCoreParts"
 # shellcheck disable=SC2086
 g++ $flags $core "$here/Testing/Fuzz/FuzzRemesh.cxx" "$here/Testing/Fuzz/ReplayMain.cxx" \
   -o "$build/ebr_fuzz_replay"
 
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 "$build/TestCoreRemesh"
+"$build/TestCoreParts"
 "$build/ebr_fuzz_replay" "$here/Testing/Fuzz/corpus" "$here/Testing/Fuzz/regressions"
 echo "run-tsan: no report"

@@ -4,6 +4,8 @@
 // commit of a certificate.
 #include "ebrDriver.h"
 
+#include <stdexcept>
+
 #include <chrono>
 
 namespace ebr
@@ -360,6 +362,19 @@ void Remesher::commit(const Proposal& p, Certificate& c)
     for (int v : t.V)
       markChanged(v);
   ++Ops;
+  if (ValidateEveryOperator)
+    validateAfter("an operator's commit");
+}
+// EBR_VALIDATE: every structure that carries invariants, checked by its own validator.
+void Remesher::validateAfter(const char* what) const
+{
+  std::string m = Remesh.validate();
+  if (m.empty())
+    m = Certs.validate(Remesh, Delta);
+  if (m.empty())
+    m = Grid.validate(Remesh);
+  if (!m.empty())
+    throw std::logic_error(std::string("after ") + what + ": " + m);
 }
 } // namespace detail
 } // namespace ebr

@@ -335,6 +335,12 @@ private:
   // Debugging aid: EBR_TRACE=1 prints phase timings and certificate counters to stderr, 2 also every
   // iteration of the angle pass and every failed split.
   int Trace = std::getenv("EBR_TRACE") ? std::atoi(std::getenv("EBR_TRACE")) : 0;
+  // Testing aid: EBR_VALIDATE=1 validates the mesh, the certificate store and the crossing grid
+  // after every operator (commit() and the split) and throws std::logic_error on a violation.
+  bool ValidateEveryOperator = std::getenv("EBR_VALIDATE") && std::atoi(std::getenv("EBR_VALIDATE")) > 0;
+  void validateAfter(const char* what) const;
+  // The core's unit tests reach the parts of a run through it (Testing/Cxx/TestCoreParts.cxx).
+  friend struct RemesherTestAccess;
   double ProgressLo = 0, ProgressHi = 1;
 
   // The remesh faces' boxes in a hash grid, for the no-crossing constraint (ebrCrossingGrid.h).

@@ -129,6 +129,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
     }
     Certs.commitSplit(Remesh, s);
     ++Ops;
+    if (ValidateEveryOperator)
+      validateAfter("a split");
   }
   ++Statistics.splits;
   Remesh.vertexFaces(v, TmpFaces);

@@ -5,7 +5,7 @@ add_library(ebr_core_for_tests STATIC ${ebr_core_test_sources})
 target_include_directories(ebr_core_for_tests PUBLIC ${PROJECT_SOURCE_DIR}/Filters/Core)
 target_link_libraries(ebr_core_for_tests PUBLIC Eigen3::Eigen Threads::Threads)
 
-foreach(t TestCoreMesh TestCoreRemesh)
+foreach(t TestCoreMesh TestCoreRemesh TestCoreParts)
   add_executable(${t} ${t}.cxx)
   target_link_libraries(${t} PRIVATE ebr_core_for_tests)
   add_test(NAME core.${t} COMMAND ${t})
