@@ -14,20 +14,37 @@
  *    or makes a new triangle cross, touch or overlap another face of M_R, old or new, beyond the
  *    corners they share (trianglesMeet(); a hash grid of M_R finds the candidates).
  *
- * Phases (each function in the .cxx names its step):
- *  1. Copy the input into the half-edge mesh (Mesh::fromTriangles), each face its own witness.
- *  2. Optional fidelity-only simplification: shortest edges first, collapse when the bound holds.
- *  3. The angle pass: a priority queue of faces whose smallest angle is below theta, smallest first,
- *     with stale entries detected by face versions. Each popped face tries, in order, an edge collapse
+ * Phases (each in the file named after it; ebrDriver.cxx runs them in this order):
+ *  1. Copy the input into the half-edge mesh (Mesh::fromTriangles, ebrMeshBuild.cxx), each face its
+ *     own witness (ebrSetUp.cxx).
+ *  2. Optional fidelity-only simplification: shortest edges first, collapse when the bound holds
+ *     (ebrCollapsePass.cxx).
+ *  3. The angle pass (ebrAnglePass.cxx): a priority queue of faces whose smallest angle is below
+ *     theta, smallest first, with stale entries detected by face versions. Each popped face tries, in order, an edge collapse
  *     of its shortest edge, an edge flip, a relocation of its vertices, and a split of the local longest
  *     edge found by the longest-side propagation path (Rivara). Every face an operator changes or
  *     creates goes back into the queue.
- *  4. Optional coarsening (with the simplification): shortest edges first, collapse where every angle
- *     of the new patch stays above theta within the bound; then the optional final relocation of
+ *  4. Optional coarsening (with the simplification; ebrFinishingPasses.cxx): shortest edges first,
+ *     collapse where every angle of the new patch stays above theta within the bound; then the optional final relocation of
  *     every vertex, smallest incident angle first; with both, the coarsening once more and a
  *     relocation of the vertices it changed. Without the simplification, the final relocation
  *     moves only the vertices of faces the angle pass changed: the surface changes only around
  *     the faces below theta.
+ *  5. The output (ebrExtract.cxx): the certificates tightened, per-face angles and bounds.
+ *
+ * The parts the phases share, each a file of Filters/Core:
+ *  - ebrMesh.h: the half-edge mesh and its query/act operators (isCollapseOk/collapse, isFlipOk/flip,
+ *    split), with validate();
+ *  - ebrGeometry.h (kernels), ebrIntersection.h (crossing and contact predicates), ebrBoundGeometry.h
+ *    (the cuts, wedges and prisms of the bounds);
+ *  - ebrProposal.h: what an operator proposes and the certificate that makes it safe;
+ *  - ebrOperators.cxx (collapse, flip, relocation as query/act pairs), ebrSplit.cxx (the split);
+ *  - ebrDistanceToInput.cxx, ebrBoundRemeshToInput.cxx, ebrBoundInputToRemesh.cxx: the distance
+ *    queries and the two directed bounds; ebrCertify.cxx: an operator's certificate and commit;
+ *  - ebrCertificateStore.h: the certificates, their one commit path, validate();
+ *  - ebrCrossingGrid.h and ebrCrossings.cxx: the no-crossing constraint;
+ *  - ebrQueue.h, ebrBatches.h (several decisions at once, and why that changes nothing),
+ *    ebrTaskLanes.h (the threads).
  *
  * Certified error. The distance to a convex set is convex, so over a triangle t its maximum is reached at
  * a corner: max_{x in t} d(x, T) = max_i d(p_i, T) for any triangle T. Both directions are bounded that
@@ -54,7 +71,7 @@
  * times, and all operators together stop at Options::maxOperations. Hence the run ends after
  * finitely many steps whatever the input; hitting a cap is reported in Stats.
  *
- * Determinism: ties are broken by ids, no hashing decides an order, no random numbers. The output
+ * Determinism (ebrBatches.h has the argument next to the code): ties are broken by ids, no hashing decides an order, no random numbers. The output
  * does not depend on Options::threads: an operator's bounds run as separate tasks, each on whichever
  * thread takes it, and its decision is that all of them hold. The collapse passes (simplification,
  * coarsening), the angle pass and the final relocation decide batches: up to 16 of the next edges,
