@@ -373,17 +373,8 @@ double Remesher::boundInputTriangle(int t, const std::vector<Cand>& cands, doubl
     heap.pop_back();
     budget -= 1;
     ++s.ISplits;
-    int e = 0;
-    double best = -1;
-    for (int k = 0; k < 3; ++k)
-    {
-      double l = (pc.Q[(k + 1) % 3] - pc.Q[k]).squaredNorm();
-      if (l > best)
-      {
-        best = l;
-        e = k;
-      }
-    }
+    double best;
+    const int e = longestEdge(pc.Q, best);
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 mid = 0.5 * (pc.Q[i0] + pc.Q[i1]);
     const double half = 0.5 * std::sqrt(best);

@@ -248,17 +248,8 @@ double Remesher::boundRemeshTriangle(const Vec3& a, const Vec3& b, const Vec3& c
     budget -= 1;
     s.RSplits += 1;
     // longest-edge bisection: slivers become well-shaped pieces instead of smaller slivers
-    int e = 0;
-    double best = -1;
-    for (int k = 0; k < 3; ++k)
-    {
-      double l = (pc.Q[(k + 1) % 3] - pc.Q[k]).squaredNorm();
-      if (l > best)
-      {
-        best = l;
-        e = k;
-      }
-    }
+    double best;
+    const int e = longestEdge(pc.Q, best);
     const int i0 = e, i1 = (e + 1) % 3, i2 = (e + 2) % 3;
     const Vec3 m = 0.5 * (pc.Q[i0] + pc.Q[i1]);
     const InputDistance im = queryNear(m, pc.I[i0].F, pc.I[i1].F, pc.I[i2].F, true, lane);

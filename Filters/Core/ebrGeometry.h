@@ -256,6 +256,24 @@ inline double orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
   return (b - a).cross(c - a).dot(d - a);
 }
 
+/// The edge (q[e], q[e + 1 mod 3]) of a triangle that is longest (the first of equal ones), and its
+/// squared length: where the bounds' refinement bisects a piece.
+inline int longestEdge(const Vec3 q[3], double& length2)
+{
+  int e = 0;
+  length2 = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double l = (q[(k + 1) % 3] - q[k]).squaredNorm();
+    if (l > length2)
+    {
+      length2 = l;
+      e = k;
+    }
+  }
+  return e;
+}
+
 /// Circumradius bound of the farthest point of a triangle from its nearest corner: longest edge / sqrt(3).
 inline double coverRadius(const Vec3& a, const Vec3& b, const Vec3& c)
 {
