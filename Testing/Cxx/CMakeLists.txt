@@ -45,3 +45,11 @@ add_test(NAME cli.ebremesh COMMAND ${CMAKE_COMMAND}
   -DEBREMESH=$<TARGET_FILE:ebremesh> -DDATA=${ebr_data} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
   -P ${CMAKE_CURRENT_SOURCE_DIR}/TestEbremesh.cmake)
 set_tests_properties(cli.ebremesh PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# ---- ebremesh's PLY pre-check against broken files, with VTK's reader on what it accepts -----------
+add_executable(TestPlyCheck TestPlyCheck.cxx ${PROJECT_SOURCE_DIR}/Applications/ebremeshPlyCheck.cxx)
+target_include_directories(TestPlyCheck PRIVATE ${PROJECT_SOURCE_DIR}/Applications)
+target_compile_definitions(TestPlyCheck PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
+target_link_libraries(TestPlyCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
+add_test(NAME cli.plycheck COMMAND TestPlyCheck WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.plycheck PROPERTIES LABELS "cli" TIMEOUT 600)
