@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
 // vtkErrorBoundedRemesh: a thin adapter around the VTK-free core in Core/ (namespace ebr).
-//  1. Check the parameters, collect the surface triangles (polygons and strips triangulated,
-//     vertices and lines dropped; each triangle remembers its input cell and input point ids) and
-//     check that the points they use are finite.
-//  2. Clean: weld points with identical coordinates, drop triangles that repeat a point or repeat
-//     another triangle, with warnings.
-//  3. Recentre on the surface's bounding box, on each axis where that is exact (the core then works in
-//     local coordinates, so a surface far from the origin keeps its precision, and points the core
-//     does not move come back bit for bit) and build a vtkStaticCellLocator once on the triangles;
-//     it answers every closest-point query.
-//  4. Run ebr::remesh() with the options mapped from the properties; progress and abort are forwarded.
-//  5. Write the remeshed triangles (centre added back), carry the input's arrays over (closest point
-//     on the input), write the MinimumAngle and ApproximationError cell arrays and the run summary.
+// RequestData runs these steps, each a function of the anonymous namespace below:
+//  1. convertInput: check the parameters, collect the surface triangles (polygons and strips
+//     triangulated, vertices and lines dropped; each triangle remembers its input cell and input
+//     point ids) and check that the points they use are finite.
+//  2. cleanSurface: weld points with identical coordinates, drop triangles that repeat a point or
+//     repeat another triangle, with warnings.
+//  3. setUpLocalFrame: the error bound in world units; recentre on the surface's bounding box, on
+//     each axis where that is exact (the core then works in local coordinates, so a surface far
+//     from the origin keeps its precision, and points the core does not move come back bit for
+//     bit). Then a vtkStaticCellLocator on the triangles (locatorSurface, LocatorQuery), built
+//     once, answers every closest-point query.
+//  4. runCore: run ebr::remesh() with the options mapped from the properties (coreOptions);
+//     progress and abort are forwarded.
+//  5. writeGeometry: write the remeshed triangles (centre added back); measureAngles: their angles
+//     as written.
+//  6. carryInputArrays: carry the input's arrays over (closest point on the input);
+//     writeQualityArrays: the MinimumAngle and ApproximationError cell arrays.
+//  7. writeSummary: the run summary as field data; then the results of the run (the getters).
 // The input is only read (no InitTraversal on its cell arrays), so it is never modified.
 #include "vtkErrorBoundedRemesh.h"
 
@@ -173,10 +179,14 @@ void addFieldValue(vtkFieldData* fd, const char* name, double v)
   fd->AddArray(a);
 }
 
-// The surface handed to the core: triangles in the core's point ids (after welding), and for each the
-// input cell it comes from and its input point ids (before welding), for carrying the arrays.
+// The surface handed to the core: the input's points (by input point id; in local coordinates from
+// step 3 on, those no triangle uses at the origin), which of them the triangles use, the triangles
+// in the core's point ids (after welding), and for each the input cell it comes from and its input
+// point ids (before welding), for carrying the arrays.
 struct Surface
 {
+  std::vector<ebr::Vec3> Points;
+  std::vector<char> Used;
   std::vector<std::array<int, 3>> Tris;
   std::vector<std::array<vtkIdType, 3>> InputIds;
   std::vector<vtkIdType> InputCell;
@@ -365,6 +375,737 @@ bool abortRequested(vtkAlgorithm* self)
   return self->GetAbortExecute() != 0;
 #endif
 }
+
+// ---- 1. convert the input ----------------------------------------------------------------------
+
+// Marks in `used` the points that the polygons and strips name. Every point a polygon or strip
+// names must exist and, being surface, be finite: checked before any triangulation sees the
+// coordinates. Polygons and strips with fewer than three points are dropped like vertex and line
+// cells, so their ids are not read. False, with an error, where a cell names a point that does not
+// exist or the cells make more triangles than the core can index.
+bool markSurfacePoints(vtkErrorBoundedRemesh* self, vtkPolyData* input, std::vector<char>& used)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
+  used.assign(static_cast<size_t>(np), 0);
+  vtkIdType badIds = 0, badIdExample = -1, triangles = 0;
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      triangles += n >= 3 ? n - 2 : 0;
+      for (vtkIdType k = 0; n >= 3 && k < n; ++k)
+        if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
+        {
+          if (badIds++ == 0)
+            badIdExample = ids[k];
+        }
+        else
+          used[ids[k]] = 1;
+    }
+  }
+  if (badIds > 0)
+  {
+    vtkErrorWithObjectMacro(self, << badIds
+                                  << " cell corner(s) name points that do not exist, e.g. point "
+                                  << badIdExample << " (the input has " << np << " points).");
+    return false;
+  }
+  if (triangles > VTK_INT_MAX)
+  {
+    vtkErrorWithObjectMacro(self, << "The input's polygons and strips make " << triangles
+                                  << " triangles; the filter handles at most " << VTK_INT_MAX
+                                  << ".");
+    return false;
+  }
+  return true;
+}
+
+// Copies into `points` the coordinates of the points marked in `used` (the others stay at the
+// origin, whatever their coordinates). False, with an error, where one of them is not finite.
+bool copySurfacePoints(vtkErrorBoundedRemesh* self, vtkPolyData* input,
+  const std::vector<char>& used, std::vector<ebr::Vec3>& points)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
+  points.assign(static_cast<size_t>(np), ebr::Vec3::Zero());
+  vtkIdType badPoints = 0, badExample = -1;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (!used[i])
+      continue; // not surface: ignored, whatever its coordinates
+    double x[3];
+    input->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      if (badPoints++ == 0)
+        badExample = i;
+    }
+    points[i] = ebr::Vec3(x[0], x[1], x[2]);
+  }
+  if (badPoints > 0)
+  {
+    vtkErrorWithObjectMacro(
+      self, << badPoints << " point(s) of the surface have NaN or infinite coordinates, e.g. point "
+            << badExample << "; remove or fix them before remeshing.");
+    return false;
+  }
+  return true;
+}
+
+// Adds the input's polygons to `surface`: triangles as they are, larger polygons triangulated by
+// vtkPolygon (a fan where that fails). Counts the polygons triangulated and those dropped for
+// having fewer than three points.
+void addPolygons(vtkPolyData* input, Surface& surface, vtkIdType& triangulated, vtkIdType& tooShort)
+{
+  // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
+  vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkNew<vtkIdList> local;
+  vtkNew<vtkPolygon> polygon;
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      ++tooShort;
+      continue;
+    }
+    if (n == 3)
+    {
+      surface.add(cell, ids[0], ids[1], ids[2]);
+      continue;
+    }
+    ++triangulated;
+    // The polygon's points come from the checked copy, not from input->GetPoints():
+    // vtkCell::Initialize reads them with vtkPoints::GetPoint(id), which writes into the
+    // array's one scratch tuple, a data race when two filters read one input in two threads.
+    polygon->PointIds->SetNumberOfIds(n);
+    polygon->Points->SetNumberOfPoints(n);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      polygon->PointIds->SetId(k, ids[k]);
+      polygon->Points->SetPoint(k, surface.Points[ids[k]].data());
+    }
+    local->Reset();
+    if (!polygon->Triangulate(local) || local->GetNumberOfIds() < 3)
+    {
+      // fall back to a fan; bad shapes are the angle pass's business
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+        surface.add(cell, ids[0], ids[k], ids[k + 1]);
+      continue;
+    }
+    for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
+      surface.add(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
+  }
+}
+
+// Adds the triangles of the input's strips to `surface`; counts the strips dropped for having
+// fewer than three points.
+void addStrips(vtkPolyData* input, Surface& surface, vtkIdType& tooShort)
+{
+  vtkIdType cell =
+    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfPolys();
+  auto it = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      ++tooShort;
+      continue;
+    }
+    // every other triangle of a strip turns the other way round
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+      if (k % 2 == 0)
+        surface.add(cell, ids[k], ids[k + 1], ids[k + 2]);
+      else
+        surface.add(cell, ids[k + 1], ids[k], ids[k + 2]);
+  }
+}
+
+// Triangulates the input's polygons and strips into `surface`, with a warning for the cells
+// dropped for having fewer than three points.
+void triangulateCells(vtkErrorBoundedRemesh* self, vtkPolyData* input, Surface& surface)
+{
+  surface.Tris.reserve(static_cast<size_t>(input->GetNumberOfPolys()));
+  vtkIdType polygons = 0, shortPolys = 0, shortStrips = 0;
+  addPolygons(input, surface, polygons, shortPolys);
+  addStrips(input, surface, shortStrips);
+  if (shortPolys > 0 || shortStrips > 0)
+  {
+    vtkWarningWithObjectMacro(self, << "Dropped " << shortPolys << " polygon cell(s) and "
+                                    << shortStrips
+                                    << " triangle strip cell(s) with fewer than three points.");
+  }
+  const vtkIdType nStrips = input->GetNumberOfStrips();
+  if (polygons > 0 || nStrips > 0)
+  {
+    vtkDebugWithObjectMacro(
+      self, << "Triangulated " << polygons << " polygon(s) and " << nStrips << " strip(s).");
+  }
+}
+
+// Step 1: the input's surface, in `surface`: the angle properties checked, vertex and line cells
+// dropped (with a warning), polygons and strips triangulated, the points they use checked and
+// copied. False, with an error, where the input cannot be remeshed.
+bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimumAngle,
+  double simplificationAngleGuard, Surface& surface)
+{
+  if (!std::isfinite(minimumAngle) || !std::isfinite(simplificationAngleGuard))
+  {
+    vtkErrorWithObjectMacro(self, << "MinimumAngle (" << minimumAngle
+                                  << ") and SimplificationAngleGuard (" << simplificationAngleGuard
+                                  << ") must be numbers in [0, 59] degrees.");
+    return false;
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  const vtkIdType nVerts = input->GetNumberOfVerts(), nLines = input->GetNumberOfLines();
+  if (nVerts > 0 || nLines > 0)
+  {
+    vtkWarningWithObjectMacro(self, << "Dropped " << nVerts << " vertex cell(s) and " << nLines
+                                    << " line cell(s): only surfaces are remeshed.");
+  }
+  // The core indexes points and triangles with int: larger inputs are refused before any cast.
+  if (np > VTK_INT_MAX)
+  {
+    vtkErrorWithObjectMacro(self, << "The input has " << np
+                                  << " points; the filter handles at most " << VTK_INT_MAX << ".");
+    return false;
+  }
+  if (!markSurfacePoints(self, input, surface.Used) ||
+    !copySurfacePoints(self, input, surface.Used, surface.Points))
+    return false;
+  triangulateCells(self, input, surface);
+  return true;
+}
+
+// ---- 2. clean ----------------------------------------------------------------------------------
+
+// Welds the points with identical coordinates: each triangle names the lowest id of its points'
+// copies, the other copies are no longer used. Returns how many points were welded away.
+vtkIdType weldDuplicatePoints(Surface& surface)
+{
+  const std::vector<ebr::Vec3>& pts = surface.Points;
+  const vtkIdType np = static_cast<vtkIdType>(pts.size());
+  std::vector<int> order;
+  for (vtkIdType i = 0; i < np; ++i)
+    if (surface.Used[i])
+      order.push_back(static_cast<int>(i));
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const ebr::Vec3 &p = pts[a], &q = pts[b];
+    if (p[0] != q[0])
+      return p[0] < q[0];
+    if (p[1] != q[1])
+      return p[1] < q[1];
+    if (p[2] != q[2])
+      return p[2] < q[2];
+    return a < b;
+  });
+  std::vector<int> rep(static_cast<size_t>(np));
+  std::iota(rep.begin(), rep.end(), 0);
+  vtkIdType welded = 0;
+  for (size_t i = 1; i < order.size(); ++i)
+    if (pts[order[i]] == pts[order[i - 1]])
+    {
+      rep[order[i]] = rep[order[i - 1]];
+      surface.Used[order[i]] = 0;
+      ++welded;
+    }
+  for (auto& t : surface.Tris)
+    for (int& v : t)
+      v = rep[v];
+  return welded;
+}
+
+// Drops the triangles that repeat a point (no area) and those with the same three points as an
+// earlier triangle, with a warning for each kind.
+void dropDegenerateTriangles(vtkErrorBoundedRemesh* self, Surface& surface, vtkIdType welded)
+{
+  std::vector<char> keep(surface.Tris.size(), 1);
+  size_t repeated = 0, duplicates = 0;
+  std::vector<std::pair<std::array<int, 3>, size_t>> keys;
+  keys.reserve(surface.Tris.size());
+  for (size_t i = 0; i < surface.Tris.size(); ++i)
+  {
+    auto t = surface.Tris[i];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      keep[i] = 0;
+      ++repeated;
+      continue;
+    }
+    std::sort(t.begin(), t.end());
+    keys.emplace_back(t, i);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+    {
+      keep[keys[i].second] = 0; // the earliest of equal triangles stays
+      ++duplicates;
+    }
+  surface.keep(keep);
+  if (repeated > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << "Dropped " << repeated << " triangle(s) that repeat a point (no area"
+            << (welded > 0 ? ", after welding duplicate points" : "") << ").");
+  }
+  if (duplicates > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << "Dropped " << duplicates
+            << " duplicate triangle(s): the same three points as an earlier triangle.");
+  }
+}
+
+// Step 2: welds exact duplicate points (the lowest id kept) where `weld`, then drops the triangles
+// that repeat a point or a triangle, and marks the points the remaining triangles use. Returns
+// how many points were welded.
+vtkIdType cleanSurface(vtkErrorBoundedRemesh* self, bool weld, Surface& surface)
+{
+  const vtkIdType welded = weld ? weldDuplicatePoints(surface) : 0;
+  dropDegenerateTriangles(self, surface, welded);
+  std::fill(surface.Used.begin(), surface.Used.end(), 0);
+  for (const auto& t : surface.Tris)
+    for (int v : t)
+      surface.Used[v] = 1;
+  return welded;
+}
+
+// ---- 3. local frame and locator ----------------------------------------------------------------
+
+// Where the core works: its error bound, in world units, and the centre subtracted from the
+// surface's points (added back on output).
+struct LocalFrame
+{
+  double ErrorBound = 0;
+  ebr::Vec3 Centre = ebr::Vec3::Zero();
+};
+
+// The error bound in world units: `maximumDistance` as it is (ABSOLUTE_DISTANCE) or times the
+// diagonal of the box [lo, hi] around the surface's `triangles`. False, with an error, where the
+// box has no extent or a diagonal beyond double precision, or the bound is not positive and finite.
+bool absoluteErrorBound(vtkErrorBoundedRemesh* self, double maximumDistance, int mode,
+  const double lo[3], const double hi[3], size_t triangles, double& bound)
+{
+  const double diag =
+    std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  if (!(diag > 0))
+  {
+    vtkErrorWithObjectMacro(self, << "All points of the surface coincide (" << triangles
+                                  << " triangle(s) without extent); there is nothing to remesh.");
+    return false;
+  }
+  if (!std::isfinite(diag))
+  {
+    vtkErrorWithObjectMacro(
+      self, << "The surface is too large for double precision: its bounding-box diagonal "
+               "overflows (coordinates up to "
+            << std::max({ -lo[0], -lo[1], -lo[2], hi[0], hi[1], hi[2] }) << ").");
+    return false;
+  }
+  const bool absolute = mode == vtkErrorBoundedRemesh::ABSOLUTE_DISTANCE;
+  bound = absolute ? maximumDistance : maximumDistance * diag;
+  if (!(bound > 0) || !std::isfinite(bound))
+  {
+    vtkErrorWithObjectMacro(
+      self, << "The error bound must be positive and finite (MaximumHausdorffDistance = "
+            << maximumDistance << ", " << (absolute ? "absolute" : "relative to the diagonal")
+            << ", bounding-box diagonal " << diag << ").");
+    return false;
+  }
+  return true;
+}
+
+// The centre c of the local coordinates p - c (added back on output), from the box [lo, hi] of the
+// surface's points. Each axis is shifted only where the surface's coordinates on it are within a
+// factor two of each other (0 < lo and hi <= 2 lo, or the mirror for negative ones), by the centre
+// c = lo/2 + hi/2 of the box: c lies in [lo, hi] (rounding is monotone), so c/2 <= p <= 2c for
+// every p and p - c is exact (Sterbenz); then (p - c) + c is p again, and a point the core does not
+// move comes back bit for bit. Elsewhere c = 0 (exact too): the axis spans 0, or hi > 2 lo, so
+// every |p| is below twice the extent and a shift would not gain more than one bit. A surface far
+// from the origin for its size is recentred. The test and the halving are exact under a
+// power-of-two scaling of the input, so c scales with it.
+ebr::Vec3 exactCentre(const double lo[3], const double hi[3])
+{
+  ebr::Vec3 centre = ebr::Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    const bool positive = lo[k] > 0 && hi[k] <= 2 * lo[k];
+    const bool negative = hi[k] < 0 && lo[k] >= 2 * hi[k];
+    const double c = 0.5 * lo[k] + 0.5 * hi[k];
+    if ((positive || negative) && lo[k] <= c && c <= hi[k]) // (the halves could underflow)
+      centre[k] = c;
+  }
+  return centre;
+}
+
+// Step 3: the bounding box of the points the triangles use, the error bound (`maximumDistance`
+// read by `mode`, the HausdorffDistanceMode), and the surface's points moved to local coordinates
+// (the unused ones to the origin). False, with an error, where the box or the bound cannot be used.
+bool setUpLocalFrame(vtkErrorBoundedRemesh* self, double maximumDistance, int mode,
+  Surface& surface, LocalFrame& frame)
+{
+  std::vector<ebr::Vec3>& pts = surface.Points;
+  const size_t np = pts.size();
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (size_t i = 0; i < np; ++i)
+    if (surface.Used[i])
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], pts[i][k]);
+        hi[k] = std::max(hi[k], pts[i][k]);
+      }
+  if (!absoluteErrorBound(
+        self, maximumDistance, mode, lo, hi, surface.Tris.size(), frame.ErrorBound))
+    return false;
+  frame.Centre = exactCentre(lo, hi);
+  for (size_t i = 0; i < np; ++i)
+    pts[i] = surface.Used[i] ? ebr::Vec3(pts[i] - frame.Centre) : ebr::Vec3::Zero();
+  return true;
+}
+
+// The surface's triangles, in local coordinates, as the vtkPolyData the locator is built on.
+vtkSmartPointer<vtkPolyData> locatorSurface(const Surface& surface)
+{
+  const vtkIdType np = static_cast<vtkIdType>(surface.Points.size());
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(
+    static_cast<vtkIdType>(surface.Tris.size()), 3 * static_cast<vtkIdType>(surface.Tris.size()));
+  for (const auto& t : surface.Tris)
+  {
+    const vtkIdType c[3] = { t[0], t[1], t[2] };
+    cells->InsertNextCell(3, c);
+  }
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  p->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+    p->SetPoint(i, surface.Points[i].data());
+  polyData->SetPoints(p);
+  polyData->SetPolys(cells);
+  return polyData;
+}
+
+// ---- 4. the core -------------------------------------------------------------------------------
+
+// The properties that become the core's options, as RequestData reads them before the run (in the
+// order of ebr::Options).
+struct CoreProperties
+{
+  double MinimumAngle;
+  bool InitialSimplification;
+  double SimplificationAngleGuard;
+  bool AllowFlips;
+  bool Coarsening;
+  bool FinalRelocation;
+  int MaximumNumberOfVertices;
+  vtkIdType MaximumNumberOfIterations;
+  int CertificationDepth;
+  int NumberOfThreads;
+};
+
+// The core's options: the properties, and the error bound in world units.
+ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surface& surface)
+{
+  ebr::Options opt;
+  opt.minAngle = p.MinimumAngle;
+  opt.maxError = errorBound;
+  opt.initialSimplification = p.InitialSimplification;
+  opt.simplificationAngleGuard = p.SimplificationAngleGuard;
+  opt.allowFlips = p.AllowFlips;
+  opt.coarsening = p.Coarsening;
+  opt.finalRelocation = p.FinalRelocation;
+  opt.maxVertices = p.MaximumNumberOfVertices;
+  // the core's default cap, 4 x (input vertices) + 1000, would overflow an int past 536 million
+  if (opt.maxVertices == 0 &&
+    std::count(surface.Used.begin(), surface.Used.end(), 1) > (VTK_INT_MAX - 1000) / 4)
+    opt.maxVertices = VTK_INT_MAX;
+  opt.maxOperations = static_cast<long long>(p.MaximumNumberOfIterations);
+  opt.certifyDepth = p.CertificationDepth;
+  opt.threads = p.NumberOfThreads;
+  return opt;
+}
+
+// Step 4: runs ebr::remesh() on the surface with progress and abort forwarded (`aborted` tells
+// whether the user stopped it), and passes the core's warnings on, named after the properties.
+// False, with an error, where the core refuses the surface.
+bool runCore(vtkErrorBoundedRemesh* self, ebr::Options options, const Surface& surface,
+  vtkIdType welded, const LocatorQuery& query, ebr::Result& result, bool& aborted)
+{
+  aborted = false; // the core stops exactly when this callback says so
+  options.progress = [self, &aborted](double f) {
+    self->UpdateProgress(f);
+    aborted = aborted || abortRequested(self);
+    return !aborted;
+  };
+  result = ebr::remesh(surface.Points, surface.Tris, query, options);
+  if (!result.ok)
+  {
+    std::ostringstream hint;
+    if (welded > 0 && result.message.find("non-manifold") != std::string::npos)
+      hint << " (after welding " << welded
+           << " duplicate point(s); WeldDuplicatePoints off keeps coincident points apart)";
+    vtkErrorWithObjectMacro(
+      self, << "Cannot remesh this input: " << result.message << hint.str() << ".");
+    return false;
+  }
+  for (const auto& w : result.warnings)
+  {
+    vtkWarningWithObjectMacro(self, << withPropertyNames(w) << ".");
+  }
+  query.prepare(); // (the output's closest points need the locator; the core built it, if it ran)
+  return true;
+}
+
+// ---- 5. output geometry ------------------------------------------------------------------------
+
+// Step 5: the remeshed points (centre added back) and triangles, as the output's geometry.
+void writeGeometry(const ebr::Result& result, const ebr::Vec3& centre, vtkPolyData* output)
+{
+  const vtkIdType nOutPts = static_cast<vtkIdType>(result.points.size());
+  const vtkIdType nOutTris = static_cast<vtkIdType>(result.triangles.size());
+  vtkNew<vtkPoints> outPts;
+  outPts->SetDataTypeToDouble();
+  outPts->SetNumberOfPoints(nOutPts);
+  for (vtkIdType i = 0; i < nOutPts; ++i)
+  {
+    const ebr::Vec3 x = result.points[i] + centre;
+    outPts->SetPoint(i, x.data());
+  }
+  vtkNew<vtkCellArray> outCells;
+  outCells->AllocateExact(nOutTris, 3 * nOutTris);
+  for (const auto& t : result.triangles)
+  {
+    const vtkIdType c[3] = { t[0], t[1], t[2] };
+    outCells->InsertNextCell(3, c);
+  }
+  output->SetPoints(outPts);
+  output->SetPolys(outCells);
+}
+
+// The smallest angle of each output triangle, in degrees, and over all of them.
+struct OutputAngles
+{
+  std::vector<double> Face; ///< one a triangle
+  double Minimum = 180;     ///< of all the triangles; 0 without triangles
+  int Below = 0;            ///< how many triangles fall below MinimumAngle
+};
+
+// The angles of the triangles as written: far from the origin (relative to its size), rounding
+// the points to world coordinates can move an angle by more than the core's 1e-9 degrees; a
+// warning tells where that alone takes faces below `minimumAngle`.
+OutputAngles measureAngles(vtkErrorBoundedRemesh* self, const ebr::Result& result,
+  const ebr::Vec3& centre, double minimumAngle)
+{
+  const vtkIdType nOutTris = static_cast<vtkIdType>(result.triangles.size());
+  OutputAngles angles;
+  angles.Face.resize(static_cast<size_t>(nOutTris));
+  double roundingDeficit = 0;
+  int belowByRounding = 0;
+  for (vtkIdType i = 0; i < nOutTris; ++i)
+  {
+    const auto& t = result.triangles[i];
+    const double a = ebr::minAngle(
+      result.points[t[0]] + centre, result.points[t[1]] + centre, result.points[t[2]] + centre);
+    angles.Face[i] = a;
+    angles.Minimum = std::min(angles.Minimum, a);
+    if (a < minimumAngle - 1e-9)
+    {
+      ++angles.Below;
+      if (result.faceMinAngle[i] >= minimumAngle - 1e-9)
+      {
+        ++belowByRounding;
+        roundingDeficit = std::max(roundingDeficit, minimumAngle - a);
+      }
+    }
+  }
+  if (nOutTris == 0)
+    angles.Minimum = 0;
+  if (belowByRounding > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << belowByRounding << " face(s) fall below " << minimumAngle << " degrees, by at most "
+            << roundingDeficit
+            << ", only by rounding the output points to world coordinates (the surface "
+               "lies far from the origin for its size).");
+  }
+  return angles;
+}
+
+// ---- 6. per-point and per-cell arrays ----------------------------------------------------------
+
+// The names of the run summary's field data arrays (step 7); the input's field data arrays of
+// these names are replaced.
+const char* const SummaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
+  "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
+  "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
+  "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads" };
+
+// After an abort, point and cell data are not carried: that is a closest-point query per output
+// point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
+// to stop. Field data is copied (no work). This warns where the input has point or cell arrays.
+void warnArraysNotCarriedAfterAbort(vtkErrorBoundedRemesh* self, vtkPolyData* input)
+{
+  if (input->GetPointData()->GetNumberOfArrays() > 0 ||
+    input->GetCellData()->GetNumberOfArrays() > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << "Aborted: the input's point and cell arrays are not carried to the output.");
+  }
+}
+
+// Point data: interpolated at each output point's closest point on the input triangle, in the
+// triangle's input point ids; none after an abort.
+void carryPointData(vtkPolyData* input, vtkPolyData* output, const Surface& surface,
+  const ebr::Result& result, const LocatorQuery& query, bool aborted,
+  std::vector<std::string>& skipped, std::vector<std::string>& replaced)
+{
+  vtkNew<vtkPointData> fromPD;
+  if (!aborted)
+    selectArrays(input->GetPointData(), input->GetNumberOfPoints(), true, {},
+      output->GetPointData(), fromPD, skipped, replaced);
+  if (fromPD->GetNumberOfArrays() == 0)
+    return;
+  const vtkIdType nOutPts = static_cast<vtkIdType>(result.points.size());
+  const std::vector<ebr::Vec3>& pts = surface.Points;
+  vtkPointData* outPD = output->GetPointData();
+  outPD->InterpolateAllocate(fromPD, nOutPts);
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(3);
+  for (vtkIdType i = 0; i < nOutPts; ++i)
+  {
+    double x[3] = { result.points[i][0], result.points[i][1], result.points[i][2] }, cp[3], w[3];
+    const vtkIdType t = query.nearest(x, cp);
+    const auto& tri = surface.Tris[t];
+    triangleWeights(cp, pts[tri[0]].data(), pts[tri[1]].data(), pts[tri[2]].data(), w);
+    for (int k = 0; k < 3; ++k)
+      ids->SetId(k, surface.InputIds[t][k]);
+    outPD->InterpolatePoint(fromPD, i, ids, w);
+  }
+  notAllocated(fromPD, outPD, "point", skipped);
+}
+
+// Cell data: copied from the input cell whose triangle is closest to each output cell's centroid;
+// none after an abort.
+void carryCellData(vtkPolyData* input, vtkPolyData* output, const Surface& surface,
+  const ebr::Result& result, const LocatorQuery& query, bool aborted,
+  std::vector<std::string>& skipped, std::vector<std::string>& replaced)
+{
+  vtkNew<vtkCellData> fromCD;
+  if (!aborted)
+    selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
+      { vtkErrorBoundedRemesh::MinimumAngleArrayName(),
+        vtkErrorBoundedRemesh::ApproximationErrorArrayName() },
+      output->GetCellData(), fromCD, skipped, replaced);
+  if (fromCD->GetNumberOfArrays() == 0)
+    return;
+  const vtkIdType nOutTris = static_cast<vtkIdType>(result.triangles.size());
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(fromCD, nOutTris);
+  for (vtkIdType c = 0; c < nOutTris; ++c)
+  {
+    const auto& t = result.triangles[c];
+    const ebr::Vec3 g = (result.points[t[0]] + result.points[t[1]] + result.points[t[2]]) / 3.0;
+    double x[3] = { g[0], g[1], g[2] }, cp[3];
+    outCD->CopyData(fromCD, surface.InputCell[query.nearest(x, cp)], c);
+  }
+  notAllocated(fromCD, outCD, "cell", skipped);
+}
+
+// Field data: copied; the run summary replaces the arrays of its names.
+void copyFieldData(vtkPolyData* input, vtkPolyData* output, std::vector<std::string>& skipped,
+  std::vector<std::string>& replaced)
+{
+  const std::set<std::string> summary(std::begin(SummaryNames), std::end(SummaryNames));
+  vtkFieldData* inFD = input->GetFieldData();
+  std::set<std::string> fieldNames;
+  for (int i = 0; inFD && i < inFD->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = inFD->GetAbstractArray(i);
+    if (!a)
+      continue;
+    if (a->GetName() && summary.count(a->GetName()))
+      replaced.push_back(arrayLabel("field", i, a));
+    else if (a->GetName() && !fieldNames.insert(a->GetName()).second)
+      skipped.push_back(
+        arrayLabel("field", i, a) + " (an earlier array with that name is carried)");
+    else
+      output->GetFieldData()->AddArray(a);
+  }
+}
+
+// Step 6, the input's part (PassInputArrays): its point and cell data carried (not after an
+// abort) and its field data copied, with warnings naming the arrays not carried and those the
+// filter's own replace.
+void carryInputArrays(vtkErrorBoundedRemesh* self, vtkPolyData* input, vtkPolyData* output,
+  const Surface& surface, const ebr::Result& result, const LocatorQuery& query, bool aborted)
+{
+  std::vector<std::string> skipped, replaced;
+  carryPointData(input, output, surface, result, query, aborted, skipped, replaced);
+  carryCellData(input, output, surface, result, query, aborted, skipped, replaced);
+  copyFieldData(input, output, skipped, replaced);
+  if (!skipped.empty())
+  {
+    vtkWarningWithObjectMacro(
+      self, << "Input arrays not carried to the output: " << joined(skipped) << ".");
+  }
+  if (!replaced.empty())
+  {
+    vtkWarningWithObjectMacro(self,
+      << "Input arrays replaced by the filter's own of the same name: " << joined(replaced) << ".");
+  }
+}
+
+// Step 6, the filter's part: the MinimumAngle (active scalars) and ApproximationError cell arrays.
+void writeQualityArrays(const OutputAngles& angles, const ebr::Result& result, vtkPolyData* output)
+{
+  const vtkIdType nOutTris = static_cast<vtkIdType>(result.triangles.size());
+  vtkNew<vtkDoubleArray> minimumAngles, errors;
+  minimumAngles->SetName(vtkErrorBoundedRemesh::MinimumAngleArrayName());
+  errors->SetName(vtkErrorBoundedRemesh::ApproximationErrorArrayName());
+  minimumAngles->SetNumberOfTuples(nOutTris);
+  errors->SetNumberOfTuples(nOutTris);
+  for (vtkIdType i = 0; i < nOutTris; ++i)
+  {
+    minimumAngles->SetValue(i, angles.Face[i]);
+    errors->SetValue(i, result.faceError[i]);
+  }
+  output->GetCellData()->AddArray(minimumAngles);
+  output->GetCellData()->AddArray(errors);
+  output->GetCellData()->SetActiveScalars(vtkErrorBoundedRemesh::MinimumAngleArrayName());
+}
+
+// ---- 7. field data -----------------------------------------------------------------------------
+
+// Step 7: the run summary, one field data array of one value for each of SummaryNames.
+void writeSummary(double minimumAngleTarget, double errorBound, vtkIdType welded,
+  const OutputAngles& angles, const ebr::Stats& s, vtkPolyData* output)
+{
+  const double values[] = { minimumAngleTarget, errorBound, angles.Minimum, s.maxError,
+    s.inputMinAngle, static_cast<double>(s.inputVertices), static_cast<double>(s.outputVertices),
+    static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
+    static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
+    static_cast<double>(s.splits), static_cast<double>(s.flips),
+    static_cast<double>(s.coarseningCollapses), static_cast<double>(angles.Below), s.seconds,
+    static_cast<double>(s.threads) };
+  static_assert(
+    sizeof(values) / sizeof(values[0]) == sizeof(SummaryNames) / sizeof(SummaryNames[0]),
+    "one value per summary name");
+  for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
+    addFieldValue(output->GetFieldData(), SummaryNames[i], values[i]);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -387,527 +1128,50 @@ int vtkErrorBoundedRemesh::RequestData(
   }
   output->Initialize();
 
-  // 1. parameters, surface triangles, finite coordinates
-  if (!std::isfinite(this->MinimumAngle) || !std::isfinite(this->SimplificationAngleGuard))
-  {
-    vtkErrorMacro(<< "MinimumAngle (" << this->MinimumAngle << ") and SimplificationAngleGuard ("
-                  << this->SimplificationAngleGuard << ") must be numbers in [0, 59] degrees.");
+  // 1. convert the input: its surface triangles and the points they use
+  Surface surface;
+  if (!convertInput(this, input, this->MinimumAngle, this->SimplificationAngleGuard, surface))
     return 0;
-  }
-  const vtkIdType np = input->GetNumberOfPoints();
-  const vtkIdType nVerts = input->GetNumberOfVerts(), nLines = input->GetNumberOfLines();
-  const vtkIdType nPolys = input->GetNumberOfPolys(), nStrips = input->GetNumberOfStrips();
-  if (nVerts > 0 || nLines > 0)
-  {
-    vtkWarningMacro(<< "Dropped " << nVerts << " vertex cell(s) and " << nLines
-                    << " line cell(s): only surfaces are remeshed.");
-  }
-  // The core indexes points and triangles with int: larger inputs are refused before any cast.
-  if (np > VTK_INT_MAX)
-  {
-    vtkErrorMacro(<< "The input has " << np << " points; the filter handles at most " << VTK_INT_MAX
-                  << ".");
-    return 0;
-  }
-  // Every point a polygon or strip names must exist and, being surface, be finite: checked before
-  // any triangulation sees the coordinates. Polygons and strips with fewer than three points are
-  // dropped like vertex and line cells, so their ids are not read.
-  std::vector<char> used(static_cast<size_t>(np), 0);
-  {
-    vtkIdType badIds = 0, badIdExample = -1, triangles = 0;
-    for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
-    {
-      auto it = vtk::TakeSmartPointer(cells->NewIterator());
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-      {
-        vtkIdType n;
-        const vtkIdType* ids;
-        it->GetCurrentCell(n, ids);
-        triangles += n >= 3 ? n - 2 : 0;
-        for (vtkIdType k = 0; n >= 3 && k < n; ++k)
-          if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
-          {
-            if (badIds++ == 0)
-              badIdExample = ids[k];
-          }
-          else
-            used[ids[k]] = 1;
-      }
-    }
-    if (badIds > 0)
-    {
-      vtkErrorMacro(<< badIds << " cell corner(s) name points that do not exist, e.g. point "
-                    << badIdExample << " (the input has " << np << " points).");
-      return 0;
-    }
-    if (triangles > VTK_INT_MAX)
-    {
-      vtkErrorMacro(<< "The input's polygons and strips make " << triangles
-                    << " triangles; the filter handles at most " << VTK_INT_MAX << ".");
-      return 0;
-    }
-  }
-  std::vector<ebr::Vec3> pts(static_cast<size_t>(np), ebr::Vec3::Zero());
-  {
-    vtkIdType badPoints = 0, badExample = -1;
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      if (!used[i])
-        continue; // not surface: ignored, whatever its coordinates
-      double x[3];
-      input->GetPoint(i, x);
-      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-      {
-        if (badPoints++ == 0)
-          badExample = i;
-      }
-      pts[i] = ebr::Vec3(x[0], x[1], x[2]);
-    }
-    if (badPoints > 0)
-    {
-      vtkErrorMacro(<< badPoints << " point(s) of the surface have NaN or infinite coordinates, e.g. point "
-                    << badExample << "; remove or fix them before remeshing.");
-      return 0;
-    }
-  }
-  Surface surf;
-  surf.Tris.reserve(static_cast<size_t>(nPolys));
-  vtkIdType polygons = 0, shortPolys = 0, shortStrips = 0;
-  {
-    // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
-    vtkNew<vtkIdList> local;
-    vtkNew<vtkPolygon> polygon;
-    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-    vtkIdType cell = nVerts + nLines;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      if (n < 3)
-      {
-        ++shortPolys;
-        continue;
-      }
-      if (n == 3)
-      {
-        surf.add(cell, ids[0], ids[1], ids[2]);
-        continue;
-      }
-      ++polygons;
-      // The polygon's points come from the checked copy, not from input->GetPoints():
-      // vtkCell::Initialize reads them with vtkPoints::GetPoint(id), which writes into the
-      // array's one scratch tuple, a data race when two filters read one input in two threads.
-      polygon->PointIds->SetNumberOfIds(n);
-      polygon->Points->SetNumberOfPoints(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        polygon->PointIds->SetId(k, ids[k]);
-        polygon->Points->SetPoint(k, pts[ids[k]].data());
-      }
-      local->Reset();
-      if (!polygon->Triangulate(local) || local->GetNumberOfIds() < 3)
-      {
-        // fall back to a fan; bad shapes are the angle pass's business
-        for (vtkIdType k = 1; k + 1 < n; ++k)
-          surf.add(cell, ids[0], ids[k], ids[k + 1]);
-        continue;
-      }
-      for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
-        surf.add(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
-    }
-    auto st = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-    cell = nVerts + nLines + nPolys;
-    for (st->GoToFirstCell(); !st->IsDoneWithTraversal(); st->GoToNextCell(), ++cell)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      st->GetCurrentCell(n, ids);
-      if (n < 3)
-      {
-        ++shortStrips;
-        continue;
-      }
-      // every other triangle of a strip turns the other way round
-      for (vtkIdType k = 0; k + 2 < n; ++k)
-        if (k % 2 == 0)
-          surf.add(cell, ids[k], ids[k + 1], ids[k + 2]);
-        else
-          surf.add(cell, ids[k + 1], ids[k], ids[k + 2]);
-    }
-  }
-  if (shortPolys > 0 || shortStrips > 0)
-  {
-    vtkWarningMacro(<< "Dropped " << shortPolys << " polygon cell(s) and " << shortStrips
-                    << " triangle strip cell(s) with fewer than three points.");
-  }
-  if (polygons > 0 || nStrips > 0)
-  {
-    vtkDebugMacro(<< "Triangulated " << polygons << " polygon(s) and " << nStrips << " strip(s).");
-  }
-
-  // 2. weld exact duplicates (lowest id kept), then drop triangles that repeat a point or a triangle
-  vtkIdType welded = 0;
-  if (this->WeldDuplicatePoints)
-  {
-    std::vector<int> order;
-    for (vtkIdType i = 0; i < np; ++i)
-      if (used[i])
-        order.push_back(static_cast<int>(i));
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      const ebr::Vec3 &p = pts[a], &q = pts[b];
-      if (p[0] != q[0])
-        return p[0] < q[0];
-      if (p[1] != q[1])
-        return p[1] < q[1];
-      if (p[2] != q[2])
-        return p[2] < q[2];
-      return a < b;
-    });
-    std::vector<int> rep(static_cast<size_t>(np));
-    std::iota(rep.begin(), rep.end(), 0);
-    for (size_t i = 1; i < order.size(); ++i)
-      if (pts[order[i]] == pts[order[i - 1]])
-      {
-        rep[order[i]] = rep[order[i - 1]];
-        used[order[i]] = 0;
-        ++welded;
-      }
-    for (auto& t : surf.Tris)
-      for (int& v : t)
-        v = rep[v];
-  }
-  {
-    std::vector<char> keep(surf.Tris.size(), 1);
-    size_t repeated = 0, duplicates = 0;
-    std::vector<std::pair<std::array<int, 3>, size_t>> keys;
-    keys.reserve(surf.Tris.size());
-    for (size_t i = 0; i < surf.Tris.size(); ++i)
-    {
-      auto t = surf.Tris[i];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      {
-        keep[i] = 0;
-        ++repeated;
-        continue;
-      }
-      std::sort(t.begin(), t.end());
-      keys.emplace_back(t, i);
-    }
-    std::sort(keys.begin(), keys.end());
-    for (size_t i = 1; i < keys.size(); ++i)
-      if (keys[i].first == keys[i - 1].first)
-      {
-        keep[keys[i].second] = 0; // the earliest of equal triangles stays
-        ++duplicates;
-      }
-    surf.keep(keep);
-    if (repeated > 0)
-    {
-      vtkWarningMacro(<< "Dropped " << repeated << " triangle(s) that repeat a point (no area"
-                      << (welded > 0 ? ", after welding duplicate points" : "") << ").");
-    }
-    if (duplicates > 0)
-    {
-      vtkWarningMacro(<< "Dropped " << duplicates
-                      << " duplicate triangle(s): the same three points as an earlier triangle.");
-    }
-  }
-  if (surf.Tris.empty())
+  // 2. clean: weld duplicate points, drop triangles that repeat a point or a triangle
+  const vtkIdType welded = cleanSurface(this, this->WeldDuplicatePoints, surface);
+  if (surface.Tris.empty())
   {
     // empty input: empty output, no error
     this->ReachedMinimumAngle = true;
     return 1;
   }
-  std::fill(used.begin(), used.end(), 0);
-  for (const auto& t : surf.Tris)
-    for (int v : t)
-      used[v] = 1;
-
-  // 3. bounding box, bound, local coordinates, locator
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (vtkIdType i = 0; i < np; ++i)
-    if (used[i])
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], pts[i][k]);
-        hi[k] = std::max(hi[k], pts[i][k]);
-      }
-  const double diag =
-    std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-      (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  if (!(diag > 0))
-  {
-    vtkErrorMacro(<< "All points of the surface coincide (" << surf.Tris.size()
-                  << " triangle(s) without extent); there is nothing to remesh.");
+  // 3. the error bound, local coordinates, the locator
+  LocalFrame frame;
+  if (!setUpLocalFrame(
+        this, this->MaximumHausdorffDistance, this->HausdorffDistanceMode, surface, frame))
     return 0;
-  }
-  if (!std::isfinite(diag))
-  {
-    vtkErrorMacro(<< "The surface is too large for double precision: its bounding-box diagonal "
-                     "overflows (coordinates up to "
-                  << std::max({ -lo[0], -lo[1], -lo[2], hi[0], hi[1], hi[2] }) << ").");
+  this->AbsoluteErrorBound = frame.ErrorBound;
+  const vtkSmartPointer<vtkPolyData> triangles = locatorSurface(surface);
+  LocatorQuery query(triangles, 4.0 * frame.ErrorBound);
+  // 4. run the core
+  const CoreProperties properties{ this->MinimumAngle, this->InitialSimplification,
+    this->SimplificationAngleGuard, this->AllowFlips, this->Coarsening, this->FinalRelocation,
+    this->MaximumNumberOfVertices, this->MaximumNumberOfIterations, this->CertificationDepth,
+    this->NumberOfThreads };
+  ebr::Result result;
+  bool aborted = false;
+  if (!runCore(this, coreOptions(properties, frame.ErrorBound, surface), surface, welded, query,
+        result, aborted))
     return 0;
-  }
-  const double delta = this->HausdorffDistanceMode == ABSOLUTE_DISTANCE
-    ? this->MaximumHausdorffDistance
-    : this->MaximumHausdorffDistance * diag;
-  if (!(delta > 0) || !std::isfinite(delta))
-  {
-    vtkErrorMacro(<< "The error bound must be positive and finite (MaximumHausdorffDistance = "
-                  << this->MaximumHausdorffDistance << ", "
-                  << (this->HausdorffDistanceMode == ABSOLUTE_DISTANCE ? "absolute"
-                                                                       : "relative to the diagonal")
-                  << ", bounding-box diagonal " << diag << ").");
-    return 0;
-  }
-  this->AbsoluteErrorBound = delta;
-  // Local coordinates p - c, c added back on output. Each axis is shifted only where the surface's
-  // coordinates on it are within a factor two of each other (0 < lo and hi <= 2 lo, or the mirror
-  // for negative ones), by the centre c = lo/2 + hi/2 of the box: c lies in [lo, hi] (rounding is
-  // monotone), so c/2 <= p <= 2c for every p and p - c is exact (Sterbenz); then (p - c) + c is p
-  // again, and a point the core does not move comes back bit for bit. Elsewhere c = 0 (exact too):
-  // the axis spans 0, or hi > 2 lo, so every |p| is below twice the extent and a shift would not
-  // gain more than one bit. A surface far from the origin for its size is recentred. The test and
-  // the halving are exact under a power-of-two scaling of the input, so c scales with it.
-  ebr::Vec3 centre = ebr::Vec3::Zero();
-  for (int k = 0; k < 3; ++k)
-  {
-    const bool positive = lo[k] > 0 && hi[k] <= 2 * lo[k];
-    const bool negative = hi[k] < 0 && lo[k] >= 2 * hi[k];
-    const double c = 0.5 * lo[k] + 0.5 * hi[k];
-    if ((positive || negative) && lo[k] <= c && c <= hi[k]) // (the halves could underflow)
-      centre[k] = c;
-  }
-  for (vtkIdType i = 0; i < np; ++i)
-    pts[i] = used[i] ? ebr::Vec3(pts[i] - centre) : ebr::Vec3::Zero();
-  vtkNew<vtkPolyData> surface;
-  {
-    vtkNew<vtkCellArray> cells;
-    cells->AllocateExact(
-      static_cast<vtkIdType>(surf.Tris.size()), 3 * static_cast<vtkIdType>(surf.Tris.size()));
-    for (const auto& t : surf.Tris)
-    {
-      const vtkIdType c[3] = { t[0], t[1], t[2] };
-      cells->InsertNextCell(3, c);
-    }
-    vtkNew<vtkPoints> p;
-    p->SetDataTypeToDouble();
-    p->SetNumberOfPoints(np);
-    for (vtkIdType i = 0; i < np; ++i)
-      p->SetPoint(i, pts[i].data());
-    surface->SetPoints(p);
-    surface->SetPolys(cells);
-  }
-  LocatorQuery query(surface, 4.0 * delta);
-
-  // 4. the core
-  ebr::Options opt;
-  opt.minAngle = this->MinimumAngle;
-  opt.maxError = delta;
-  opt.initialSimplification = this->InitialSimplification;
-  opt.simplificationAngleGuard = this->SimplificationAngleGuard;
-  opt.allowFlips = this->AllowFlips;
-  opt.coarsening = this->Coarsening;
-  opt.finalRelocation = this->FinalRelocation;
-  opt.maxVertices = this->MaximumNumberOfVertices;
-  // the core's default cap, 4 x (input vertices) + 1000, would overflow an int past 536 million
-  if (opt.maxVertices == 0 && std::count(used.begin(), used.end(), 1) > (VTK_INT_MAX - 1000) / 4)
-    opt.maxVertices = VTK_INT_MAX;
-  opt.maxOperations = static_cast<long long>(this->MaximumNumberOfIterations);
-  opt.certifyDepth = this->CertificationDepth;
-  opt.threads = this->NumberOfThreads;
-  bool aborted = false; // the core stops exactly when this callback says so
-  opt.progress = [this, &aborted](double f) {
-    this->UpdateProgress(f);
-    aborted = aborted || abortRequested(this);
-    return !aborted;
-  };
-  ebr::Result res = ebr::remesh(pts, surf.Tris, query, opt);
-  if (!res.ok)
-  {
-    std::ostringstream hint;
-    if (welded > 0 && res.message.find("non-manifold") != std::string::npos)
-      hint << " (after welding " << welded
-           << " duplicate point(s); WeldDuplicatePoints off keeps coincident points apart)";
-    vtkErrorMacro(<< "Cannot remesh this input: " << res.message << hint.str() << ".");
-    return 0;
-  }
-  for (const auto& w : res.warnings)
-  {
-    vtkWarningMacro(<< withPropertyNames(w) << ".");
-  }
-  query.prepare(); // (the output's closest points need the locator; the core built it, if it ran)
-
-  // 5. output: points (centre added back), triangles, carried arrays, own arrays, summary
-  const vtkIdType nOutPts = static_cast<vtkIdType>(res.points.size());
-  const vtkIdType nOutTris = static_cast<vtkIdType>(res.triangles.size());
-  vtkNew<vtkPoints> outPts;
-  outPts->SetDataTypeToDouble();
-  outPts->SetNumberOfPoints(nOutPts);
-  for (vtkIdType i = 0; i < nOutPts; ++i)
-  {
-    const ebr::Vec3 x = res.points[i] + centre;
-    outPts->SetPoint(i, x.data());
-  }
-  vtkNew<vtkCellArray> outCells;
-  outCells->AllocateExact(nOutTris, 3 * nOutTris);
-  for (const auto& t : res.triangles)
-  {
-    const vtkIdType c[3] = { t[0], t[1], t[2] };
-    outCells->InsertNextCell(3, c);
-  }
-  output->SetPoints(outPts);
-  output->SetPolys(outCells);
-  // The angles of the triangles as returned: far from the origin (relative to its size), rounding
-  // the points to world coordinates can move an angle by more than the core's 1e-9 degrees.
-  std::vector<double> faceAngle(static_cast<size_t>(nOutTris));
-  double minimumAngle = 180, roundingDeficit = 0;
-  int below = 0, belowByRounding = 0;
-  for (vtkIdType i = 0; i < nOutTris; ++i)
-  {
-    const auto& t = res.triangles[i];
-    const double a = ebr::minAngle(
-      res.points[t[0]] + centre, res.points[t[1]] + centre, res.points[t[2]] + centre);
-    faceAngle[i] = a;
-    minimumAngle = std::min(minimumAngle, a);
-    if (a < this->MinimumAngle - 1e-9)
-    {
-      ++below;
-      if (res.faceMinAngle[i] >= this->MinimumAngle - 1e-9)
-      {
-        ++belowByRounding;
-        roundingDeficit = std::max(roundingDeficit, this->MinimumAngle - a);
-      }
-    }
-  }
-  if (nOutTris == 0)
-    minimumAngle = 0;
-  if (belowByRounding > 0)
-  {
-    vtkWarningMacro(<< belowByRounding << " face(s) fall below " << this->MinimumAngle
-                    << " degrees, by at most " << roundingDeficit
-                    << ", only by rounding the output points to world coordinates (the surface "
-                       "lies far from the origin for its size).");
-  }
-
-  const char* summaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
-    "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
-    "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
-    "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads" };
-  // After an abort, point and cell data are not carried: that is a closest-point query per output
-  // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
-  // to stop. Field data is copied (no work).
-  const bool carryAttributes = !aborted;
-  if (this->PassInputArrays && aborted &&
-    (input->GetPointData()->GetNumberOfArrays() > 0 || input->GetCellData()->GetNumberOfArrays() > 0))
-  {
-    vtkWarningMacro(<< "Aborted: the input's point and cell arrays are not carried to the output.");
-  }
+  // 5. output geometry, and its angles as written
+  writeGeometry(result, frame.Centre, output);
+  const OutputAngles angles = measureAngles(this, result, frame.Centre, this->MinimumAngle);
+  // 6. per-point and per-cell arrays: the input's, then the filter's own
+  if (this->PassInputArrays && aborted)
+    warnArraysNotCarriedAfterAbort(this, input);
   if (this->PassInputArrays)
-  {
-    std::vector<std::string> skipped, replaced;
-    // point data: interpolated at the closest point on the input triangle, in its input point ids
-    vtkNew<vtkPointData> fromPD;
-    if (carryAttributes)
-      selectArrays(
-        input->GetPointData(), np, true, {}, output->GetPointData(), fromPD, skipped, replaced);
-    if (fromPD->GetNumberOfArrays() > 0)
-    {
-      vtkPointData* outPD = output->GetPointData();
-      outPD->InterpolateAllocate(fromPD, nOutPts);
-      vtkNew<vtkIdList> ids;
-      ids->SetNumberOfIds(3);
-      for (vtkIdType i = 0; i < nOutPts; ++i)
-      {
-        double x[3] = { res.points[i][0], res.points[i][1], res.points[i][2] }, cp[3], w[3];
-        const vtkIdType t = query.nearest(x, cp);
-        const auto& tri = surf.Tris[t];
-        triangleWeights(cp, pts[tri[0]].data(), pts[tri[1]].data(), pts[tri[2]].data(), w);
-        for (int k = 0; k < 3; ++k)
-          ids->SetId(k, surf.InputIds[t][k]);
-        outPD->InterpolatePoint(fromPD, i, ids, w);
-      }
-      notAllocated(fromPD, outPD, "point", skipped);
-    }
-    // cell data: copied from the input cell whose triangle is closest to the centroid
-    vtkNew<vtkCellData> fromCD;
-    if (carryAttributes)
-      selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
-        { MinimumAngleArrayName(), ApproximationErrorArrayName() }, output->GetCellData(), fromCD,
-        skipped, replaced);
-    if (fromCD->GetNumberOfArrays() > 0)
-    {
-      vtkCellData* outCD = output->GetCellData();
-      outCD->CopyAllocate(fromCD, nOutTris);
-      for (vtkIdType c = 0; c < nOutTris; ++c)
-      {
-        const auto& t = res.triangles[c];
-        const ebr::Vec3 g = (res.points[t[0]] + res.points[t[1]] + res.points[t[2]]) / 3.0;
-        double x[3] = { g[0], g[1], g[2] }, cp[3];
-        outCD->CopyData(fromCD, surf.InputCell[query.nearest(x, cp)], c);
-      }
-      notAllocated(fromCD, outCD, "cell", skipped);
-    }
-    // field data: copied, the summary replaces arrays of the same name
-    const std::set<std::string> summary(std::begin(summaryNames), std::end(summaryNames));
-    vtkFieldData* inFD = input->GetFieldData();
-    std::set<std::string> fieldNames;
-    for (int i = 0; inFD && i < inFD->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* a = inFD->GetAbstractArray(i);
-      if (!a)
-        continue;
-      if (a->GetName() && summary.count(a->GetName()))
-        replaced.push_back(arrayLabel("field", i, a));
-      else if (a->GetName() && !fieldNames.insert(a->GetName()).second)
-        skipped.push_back(
-          arrayLabel("field", i, a) + " (an earlier array with that name is carried)");
-      else
-        output->GetFieldData()->AddArray(a);
-    }
-    if (!skipped.empty())
-    {
-      vtkWarningMacro(<< "Input arrays not carried to the output: " << joined(skipped) << ".");
-    }
-    if (!replaced.empty())
-    {
-      vtkWarningMacro(<< "Input arrays replaced by the filter's own of the same name: "
-                      << joined(replaced) << ".");
-    }
-  }
-
-  vtkNew<vtkDoubleArray> angles, errors;
-  angles->SetName(MinimumAngleArrayName());
-  errors->SetName(ApproximationErrorArrayName());
-  angles->SetNumberOfTuples(nOutTris);
-  errors->SetNumberOfTuples(nOutTris);
-  for (vtkIdType i = 0; i < nOutTris; ++i)
-  {
-    angles->SetValue(i, faceAngle[i]);
-    errors->SetValue(i, res.faceError[i]);
-  }
-  output->GetCellData()->AddArray(angles);
-  output->GetCellData()->AddArray(errors);
-  output->GetCellData()->SetActiveScalars(MinimumAngleArrayName());
-
-  const ebr::Stats& s = res.stats;
-  const double values[] = { this->MinimumAngle, delta, minimumAngle, s.maxError, s.inputMinAngle,
-    static_cast<double>(s.inputVertices), static_cast<double>(s.outputVertices),
-    static_cast<double>(welded), static_cast<double>(s.simplifyCollapses),
-    static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
-    static_cast<double>(s.splits), static_cast<double>(s.flips),
-    static_cast<double>(s.coarseningCollapses), static_cast<double>(below), s.seconds,
-    static_cast<double>(s.threads) };
-  static_assert(sizeof(values) / sizeof(values[0]) == sizeof(summaryNames) / sizeof(summaryNames[0]),
-    "one value per summary name");
-  for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
-    addFieldValue(output->GetFieldData(), summaryNames[i], values[i]);
-
-  this->AchievedMinimumAngle = minimumAngle;
-  this->AchievedMaximumError = s.maxError;
-  this->ReachedMinimumAngle = below == 0;
+    carryInputArrays(this, input, output, surface, result, query, aborted);
+  writeQualityArrays(angles, result, output);
+  // 7. field data: the run summary, and the results of the run
+  writeSummary(this->MinimumAngle, frame.ErrorBound, welded, angles, result.stats, output);
+  this->AchievedMinimumAngle = angles.Minimum;
+  this->AchievedMaximumError = result.stats.maxError;
+  this->ReachedMinimumAngle = angles.Below == 0;
   this->UpdateProgress(1.0);
   return 1;
 }
