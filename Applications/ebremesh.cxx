@@ -7,6 +7,10 @@
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
+//
+// main: parseCommandLine and checkArguments (usage errors), checkFiles, readSurface,
+// configureFilter, runFilter (the filter's warnings and errors printed), writeSurface, then
+// printSummary and writeStats.
 #include "vtkErrorBoundedRemesh.h"
 
 #include "vtkAlgorithm.h"
@@ -23,6 +27,7 @@
 #include "vtkPolyDataReader.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -35,6 +40,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,10 +79,20 @@ std::string extensionOf(const std::string& path)
   return e;
 }
 
-// Collects error and warning messages of a VTK object instead of letting them go to the console.
+// Collects error and warning messages of VTK objects instead of letting them go to the console,
+// while the log lives (it stops watching them when it goes).
 struct MessageLog
 {
   std::vector<std::string> Errors, Warnings;
+  MessageLog() = default;
+  MessageLog(const MessageLog&) = delete; // (the observers hold its address)
+  MessageLog& operator=(const MessageLog&) = delete;
+  ~MessageLog()
+  {
+    for (const auto& w : this->Watched)
+      if (w.first)
+        w.first->RemoveObserver(w.second);
+  }
   static void callback(vtkObject*, unsigned long event, void* clientData, void* callData)
   {
     auto* log = static_cast<MessageLog*>(clientData);
@@ -94,9 +110,12 @@ struct MessageLog
     vtkNew<vtkCallbackCommand> cb;
     cb->SetCallback(&MessageLog::callback);
     cb->SetClientData(this);
-    o->AddObserver(vtkCommand::ErrorEvent, cb);
-    o->AddObserver(vtkCommand::WarningEvent, cb);
+    this->Watched.emplace_back(o, o->AddObserver(vtkCommand::ErrorEvent, cb));
+    this->Watched.emplace_back(o, o->AddObserver(vtkCommand::WarningEvent, cb));
   }
+
+private:
+  std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> Watched; // (object, observer)
 };
 
 bool parseNumber(const char* s, double& out)
@@ -169,69 +188,105 @@ vtkSmartPointer<vtkAlgorithm> geometryIO(
   }
   return a;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+// How the tool ends (see the top of this file).
+enum ExitCode
+{
+  Success = 0,
+  Failure = 1,   ///< unreadable input, invalid mesh, write error
+  UsageError = 2 ///< the command line is wrong
+};
+
+// What the command line asks for.
+struct Arguments
+{
+  std::string InputPath, OutputPath;
+  std::string InputFormat, OutputFormat; ///< the paths' extensions, in lower case
+  std::string StatsPath;                 ///< empty: no JSON
+  double MinAngle = 30.0;
+  double MaxErrorPercent = 0.2;
+  double MaxErrorAbs = -1.0; ///< negative: not given
+  double Threads = 0;
+  bool Quiet = false;
+  bool Simplify = true;
+  bool Coarsen = true;
+  bool Weld = true;
+  bool Arrays = true;
+};
+
+// The options followed by a number, and the flags, with what they set.
+struct NumberOption
+{
+  const char* Name;
+  double Arguments::*Value;
+};
+const NumberOption NumberOptions[] = { { "--min-angle", &Arguments::MinAngle },
+  { "--max-error", &Arguments::MaxErrorPercent }, { "--max-error-abs", &Arguments::MaxErrorAbs },
+  { "--threads", &Arguments::Threads } };
+struct FlagOption
+{
+  const char* Name;
+  bool Arguments::*Flag;
+  bool Value;
+};
+const FlagOption FlagOptions[] = { { "--quiet", &Arguments::Quiet, true },
+  { "--no-simplification", &Arguments::Simplify, false },
+  { "--no-coarsening", &Arguments::Coarsen, false },
+  { "--keep-duplicate-points", &Arguments::Weld, false },
+  { "--no-input-arrays", &Arguments::Arrays, false } };
+
+template <class Option, size_t N>
+const Option* findOption(const Option (&options)[N], const std::string& name)
+{
+  for (const Option& o : options)
+    if (name == o.Name)
+      return &o;
+  return nullptr;
+}
+
+// Reads the options and the two paths into `args`, checking each option as it comes. Returns the
+// exit code where the run ends here (--help, or a usage error, printed), nothing where it goes on.
+std::optional<ExitCode> parseCommandLine(int argc, char* argv[], Arguments& args)
 {
   std::vector<std::string> positional;
-  double minAngle = 30.0, maxErrorPercent = 0.2, maxErrorAbs = -1.0;
-  std::string statsPath;
-  bool quiet = false, simplify = true, coarsen = true, weld = true, arrays = true;
-  double threads = 0;
   for (int i = 1; i < argc; ++i)
   {
-    std::string a = argv[i];
-    auto needValue = [&](double& out) {
-      if (i + 1 >= argc || !parseNumber(argv[i + 1], out))
-      {
-        std::cerr << "ebremesh: " << a << " needs a number\n" << Usage;
-        std::exit(2);
-      }
-      ++i;
-    };
+    const std::string a = argv[i];
     if (a == "--help" || a == "-h")
     {
       std::cout << Usage;
-      return 0;
+      return Success;
     }
-    else if (a == "--min-angle")
-      needValue(minAngle);
-    else if (a == "--max-error")
-      needValue(maxErrorPercent);
-    else if (a == "--max-error-abs")
-      needValue(maxErrorAbs);
-    else if (a == "--threads")
+    if (const NumberOption* option = findOption(NumberOptions, a))
     {
-      needValue(threads);
-      if (!(threads >= 0 && threads <= 16 && threads == std::floor(threads)))
+      if (i + 1 >= argc || !parseNumber(argv[i + 1], args.*(option->Value)))
+      {
+        std::cerr << "ebremesh: " << a << " needs a number\n" << Usage;
+        return UsageError;
+      }
+      ++i;
+      if (a == "--threads" &&
+        !(args.Threads >= 0 && args.Threads <= 16 && args.Threads == std::floor(args.Threads)))
       {
         std::cerr << "ebremesh: --threads needs a whole number from 0 to 16\n" << Usage;
-        return 2;
+        return UsageError;
       }
     }
+    else if (const FlagOption* flag = findOption(FlagOptions, a))
+      args.*(flag->Flag) = flag->Value;
     else if (a == "--stats")
     {
       if (i + 1 >= argc)
       {
         std::cerr << "ebremesh: --stats needs a file name\n" << Usage;
-        return 2;
+        return UsageError;
       }
-      statsPath = argv[++i];
+      args.StatsPath = argv[++i];
     }
-    else if (a == "--quiet")
-      quiet = true;
-    else if (a == "--no-simplification")
-      simplify = false;
-    else if (a == "--no-coarsening")
-      coarsen = false;
-    else if (a == "--keep-duplicate-points")
-      weld = false;
-    else if (a == "--no-input-arrays")
-      arrays = false;
     else if (a.size() > 1 && a[0] == '-' && a[1] == '-')
     {
       std::cerr << "ebremesh: unknown option " << a << "\n" << Usage;
-      return 2;
+      return UsageError;
     }
     else
       positional.push_back(a);
@@ -239,112 +294,152 @@ int main(int argc, char* argv[])
   if (positional.size() != 2)
   {
     std::cerr << "ebremesh: expected INPUT and OUTPUT\n" << Usage;
-    return 2;
+    return UsageError;
   }
-  if (minAngle < 0 || minAngle > 59)
+  args.InputPath = positional[0];
+  args.OutputPath = positional[1];
+  return std::nullopt;
+}
+
+// Checks the values of the arguments together: the angle and the error bound in range, the formats
+// known. Returns UsageError, printed, where one is not; nothing where the run goes on.
+std::optional<ExitCode> checkArguments(Arguments& args)
+{
+  if (args.MinAngle < 0 || args.MinAngle > 59)
   {
     std::cerr << "ebremesh: --min-angle must lie in [0, 59]\n";
-    return 2;
+    return UsageError;
   }
-  if (maxErrorAbs < 0 && !(maxErrorPercent > 0))
+  if (args.MaxErrorAbs < 0 && !(args.MaxErrorPercent > 0))
   {
     std::cerr << "ebremesh: --max-error must be > 0\n";
-    return 2;
+    return UsageError;
   }
-  if (maxErrorAbs == 0)
+  if (args.MaxErrorAbs == 0)
   {
     std::cerr << "ebremesh: --max-error-abs must be > 0\n";
-    return 2;
+    return UsageError;
   }
-  const std::string& inPath = positional[0];
-  const std::string& outPath = positional[1];
-  const std::string inExt = extensionOf(inPath), outExt = extensionOf(outPath);
+  args.InputFormat = extensionOf(args.InputPath);
+  args.OutputFormat = extensionOf(args.OutputPath);
   const std::vector<std::string> known = { "vtp", "vtk", "ply", "stl", "obj" };
-  if (std::find(known.begin(), known.end(), inExt) == known.end())
+  if (std::find(known.begin(), known.end(), args.InputFormat) == known.end())
   {
-    std::cerr << "ebremesh: unsupported input format '." << inExt << "' (use .vtp .vtk .ply .stl .obj)\n";
-    return 2;
-  }
-  if (std::find(known.begin(), known.end(), outExt) == known.end())
-  {
-    std::cerr << "ebremesh: unsupported output format '." << outExt
+    std::cerr << "ebremesh: unsupported input format '." << args.InputFormat
               << "' (use .vtp .vtk .ply .stl .obj)\n";
-    return 2;
+    return UsageError;
   }
-  if (!std::ifstream(inPath).good())
+  if (std::find(known.begin(), known.end(), args.OutputFormat) == known.end())
   {
-    std::cerr << "ebremesh: cannot open " << inPath << "\n";
-    return 1;
+    std::cerr << "ebremesh: unsupported output format '." << args.OutputFormat
+              << "' (use .vtp .vtk .ply .stl .obj)\n";
+    return UsageError;
   }
-  // (an output that could not be written is found before the remeshing, not after it)
-  std::string why;
-  if ((outExt == "stl" || outExt == "obj") && !geometryModule(why))
-  {
-    std::cerr << "ebremesh: cannot write " << outPath << ": " << why << "\n";
-    return 1;
-  }
+  return std::nullopt;
+}
 
-  // ---- read
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (inExt == "vtp")
+// Checks before the remeshing that the input can be opened and that the output's format can be
+// written (an output that could not be written is found before the remeshing, not after it).
+// False, with the message printed, where not.
+bool checkFiles(const Arguments& args)
+{
+  if (!std::ifstream(args.InputPath).good())
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(inPath.c_str());
-    reader = r;
+    std::cerr << "ebremesh: cannot open " << args.InputPath << "\n";
+    return false;
   }
-  else if (inExt == "vtk")
+  std::string why;
+  if ((args.OutputFormat == "stl" || args.OutputFormat == "obj") && !geometryModule(why))
   {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(inPath.c_str());
-    reader = r;
+    std::cerr << "ebremesh: cannot write " << args.OutputPath << ": " << why << "\n";
+    return false;
   }
-  else if (inExt == "ply")
+  return true;
+}
+
+// Prints that `path` cannot be read or written (`what`), with the first error of `log` if any.
+void printCannot(const char* what, const std::string& path, const MessageLog& log)
+{
+  std::cerr << "ebremesh: cannot " << what << " " << path;
+  if (!log.Errors.empty())
+    std::cerr << ": " << log.Errors.front();
+  std::cerr << "\n";
+}
+
+// A reader of VTK's own for `path`.
+template <class Reader>
+vtkSmartPointer<Reader> fileReader(const std::string& path)
+{
+  auto r = vtkSmartPointer<Reader>::New();
+  r->SetFileName(path.c_str());
+  return r;
+}
+
+// A writer of VTK's own of `surface` to `path`.
+template <class Writer>
+vtkSmartPointer<Writer> fileWriter(vtkPolyData* surface, const std::string& path)
+{
+  auto w = vtkSmartPointer<Writer>::New();
+  w->SetFileName(path.c_str());
+  w->SetInputData(surface);
+  return w;
+}
+
+// Reads the input surface with a reader for its format, made into `reader`: the surface is the
+// reader's output, so the caller keeps the reader for as long as it uses the surface. Null, with
+// the message printed, where the surface cannot be read.
+vtkPolyData* readSurface(
+  const std::string& path, const std::string& format, vtkSmartPointer<vtkAlgorithm>& reader)
+{
+  std::string why;
+  if (format == "vtp")
+    reader = fileReader<vtkXMLPolyDataReader>(path);
+  else if (format == "vtk")
+    reader = fileReader<vtkPolyDataReader>(path);
+  else if (format == "ply")
+    reader = fileReader<vtkPLYReader>(path);
+  else if (!(reader = geometryIO(format, path, nullptr, why)))
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(inPath.c_str());
-    reader = r;
+    std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
+    return nullptr;
   }
-  else
-  {
-    reader = geometryIO(inExt, inPath, nullptr, why);
-    if (!reader)
-    {
-      std::cerr << "ebremesh: cannot read " << inPath << ": " << why << "\n";
-      return 1;
-    }
-  }
-  MessageLog readLog;
-  readLog.watch(reader);
+  MessageLog log;
+  log.watch(reader);
   reader->Update();
   vtkPolyData* input = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!readLog.Errors.empty() || !input)
+  if (!log.Errors.empty() || !input)
   {
-    std::cerr << "ebremesh: cannot read " << inPath;
-    if (!readLog.Errors.empty())
-      std::cerr << ": " << readLog.Errors.front();
-    std::cerr << "\n";
-    return 1;
+    printCannot("read", path, log);
+    return nullptr;
   }
+  return input;
+}
 
-  // ---- remesh
-  vtkNew<vtkErrorBoundedRemesh> remesh;
+// Sets the filter's input and properties from the arguments.
+void configureFilter(vtkErrorBoundedRemesh* remesh, vtkPolyData* input, const Arguments& args)
+{
   remesh->SetInputData(input);
-  remesh->SetMinimumAngle(minAngle);
-  if (maxErrorAbs > 0)
+  remesh->SetMinimumAngle(args.MinAngle);
+  if (args.MaxErrorAbs > 0)
   {
     remesh->SetHausdorffDistanceModeToAbsolute();
-    remesh->SetMaximumHausdorffDistance(maxErrorAbs);
+    remesh->SetMaximumHausdorffDistance(args.MaxErrorAbs);
   }
   else
   {
     remesh->SetHausdorffDistanceModeToRelative();
-    remesh->SetMaximumHausdorffDistance(maxErrorPercent / 100.0);
+    remesh->SetMaximumHausdorffDistance(args.MaxErrorPercent / 100.0);
   }
-  remesh->SetInitialSimplification(simplify);
-  remesh->SetCoarsening(coarsen);
-  remesh->SetWeldDuplicatePoints(weld);
-  remesh->SetPassInputArrays(arrays);
-  remesh->SetNumberOfThreads(static_cast<int>(threads));
+  remesh->SetInitialSimplification(args.Simplify);
+  remesh->SetCoarsening(args.Coarsen);
+  remesh->SetWeldDuplicatePoints(args.Weld);
+  remesh->SetPassInputArrays(args.Arrays);
+  remesh->SetNumberOfThreads(static_cast<int>(args.Threads));
+}
+
+// Runs the filter and prints its warnings (unless `quiet`) and errors. False where it failed.
+bool runFilter(vtkErrorBoundedRemesh* remesh, bool quiet)
+{
   MessageLog log, pipelineLog;
   log.watch(remesh);
   pipelineLog.watch(remesh->GetExecutive()); // its generic "returned failure" dump adds nothing
@@ -356,63 +451,76 @@ int main(int argc, char* argv[])
   {
     for (const auto& e : log.Errors)
       std::cerr << "ebremesh: error: " << e << "\n";
-    return 1;
+    return false;
   }
-  vtkPolyData* output = remesh->GetOutput();
+  return true;
+}
 
-  // ---- write
+// Writes the remeshed surface with a writer for its format (PLY in binary). False, with the message
+// printed, where it cannot be written.
+bool writeSurface(vtkPolyData* output, const std::string& path, const std::string& format)
+{
+  std::string why;
   vtkSmartPointer<vtkAlgorithm> writer;
-  if (outExt == "vtp")
-  {
-    auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    w->SetFileName(outPath.c_str());
-    w->SetInputData(output);
-    writer = w;
-  }
-  else if (outExt == "vtk")
-  {
-    auto w = vtkSmartPointer<vtkPolyDataWriter>::New();
-    w->SetFileName(outPath.c_str());
-    w->SetInputData(output);
-    writer = w;
-  }
-  else if (outExt == "ply")
+  if (format == "vtp")
+    writer = fileWriter<vtkXMLPolyDataWriter>(output, path);
+  else if (format == "vtk")
+    writer = fileWriter<vtkPolyDataWriter>(output, path);
+  else if (format == "ply")
   {
     auto w = vtkSmartPointer<vtkPLYWriter>::New();
-    w->SetFileName(outPath.c_str());
+    w->SetFileName(path.c_str());
     w->SetFileTypeToBinary();
     w->SetInputData(output);
     writer = w;
   }
-  else
+  else if (!(writer = geometryIO(format, path, output, why)))
   {
-    writer = geometryIO(outExt, outPath, output, why);
-    if (!writer)
-    {
-      std::cerr << "ebremesh: cannot write " << outPath << ": " << why << "\n";
-      return 1;
-    }
+    std::cerr << "ebremesh: cannot write " << path << ": " << why << "\n";
+    return false;
   }
-  MessageLog writeLog;
-  writeLog.watch(writer);
+  MessageLog log;
+  log.watch(writer);
   writer->Update();
-  if (!writeLog.Errors.empty() || !std::ifstream(outPath).good())
+  if (!log.Errors.empty() || !std::ifstream(path).good())
   {
-    std::cerr << "ebremesh: cannot write " << outPath;
-    if (!writeLog.Errors.empty())
-      std::cerr << ": " << writeLog.Errors.front();
-    std::cerr << "\n";
-    return 1;
+    printCannot("write", path, log);
+    return false;
   }
+  return true;
+}
 
-  // ---- report
-  struct Item
-  {
-    const char* Key;
-    double Value;
-  };
-  std::vector<Item> items = {
-    { "min_angle_target_deg", minAngle },
+// Prints the run summary: vertices, triangles, angles, error, time.
+void printSummary(const Arguments& args, vtkPolyData* output, bool reached)
+{
+  const double bound = fieldValue(output, "HausdorffDistanceBound");
+  const double err = fieldValue(output, "AchievedMaximumError");
+  std::cout << "ebremesh: " << args.InputPath << " -> " << args.OutputPath << "\n"
+            << "  vertices        " << fieldValue(output, "InputVertices") << " -> "
+            << fieldValue(output, "OutputVertices") << "\n"
+            << "  triangles       " << output->GetNumberOfPolys() << "\n"
+            << std::fixed << std::setprecision(2) << "  minimum angle   "
+            << fieldValue(output, "InputMinimumAngle") << " -> "
+            << fieldValue(output, "AchievedMinimumAngle") << " deg (target " << args.MinAngle
+            << ", " << (reached ? "reached" : "NOT reached") << ")\n"
+            << std::scientific << std::setprecision(3) << "  max error       " << err
+            << " (certified two-sided bound; limit " << bound << ")\n"
+            << std::fixed << std::setprecision(2) << "  time            "
+            << fieldValue(output, "ElapsedSeconds") << " s\n";
+}
+
+// One number of the stats JSON.
+struct StatsItem
+{
+  const char* Key;
+  double Value;
+};
+
+// The numbers of the stats JSON, in order.
+std::vector<StatsItem> statsItems(const Arguments& args, vtkPolyData* input, vtkPolyData* output)
+{
+  return {
+    { "min_angle_target_deg", args.MinAngle },
     { "error_bound_abs", fieldValue(output, "HausdorffDistanceBound") },
     { "input_vertices", fieldValue(output, "InputVertices") },
     { "input_faces", static_cast<double>(input->GetNumberOfPolys() + input->GetNumberOfStrips()) },
@@ -431,44 +539,61 @@ int main(int argc, char* argv[])
     { "seconds", fieldValue(output, "ElapsedSeconds") },
     { "threads", fieldValue(output, "Threads") },
   };
+}
+
+// Writes the run summary as JSON to args.StatsPath (numbers that are not finite as null). False,
+// with the message printed, where the file cannot be written.
+bool writeStats(const Arguments& args, vtkPolyData* input, vtkPolyData* output, bool reached)
+{
+  std::ofstream js(args.StatsPath);
+  if (!js)
+  {
+    std::cerr << "ebremesh: cannot write " << args.StatsPath << "\n";
+    return false;
+  }
+  js << "{\n  \"input\": \"" << args.InputPath << "\",\n  \"output\": \"" << args.OutputPath
+     << "\",\n";
+  js << std::setprecision(10);
+  for (const auto& it : statsItems(args, input, output))
+  {
+    js << "  \"" << it.Key << "\": ";
+    if (std::isfinite(it.Value))
+      js << it.Value;
+    else
+      js << "null";
+    js << ",\n";
+  }
+  js << "  \"reached_min_angle\": " << (reached ? "true" : "false") << "\n}\n";
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Arguments args;
+  if (const std::optional<ExitCode> end = parseCommandLine(argc, argv, args))
+    return *end;
+  if (const std::optional<ExitCode> end = checkArguments(args))
+    return *end;
+  if (!checkFiles(args))
+    return Failure;
+
+  vtkSmartPointer<vtkAlgorithm> reader; // (kept to the end: the input surface is its output)
+  vtkPolyData* input = readSurface(args.InputPath, args.InputFormat, reader);
+  if (!input)
+    return Failure;
+  vtkNew<vtkErrorBoundedRemesh> remesh;
+  configureFilter(remesh, input, args);
+  if (!runFilter(remesh, args.Quiet))
+    return Failure;
+  vtkPolyData* output = remesh->GetOutput();
+  if (!writeSurface(output, args.OutputPath, args.OutputFormat))
+    return Failure;
+
   const bool reached = remesh->GetReachedMinimumAngle();
-  if (!quiet)
-  {
-    const double bound = fieldValue(output, "HausdorffDistanceBound");
-    const double err = fieldValue(output, "AchievedMaximumError");
-    std::cout << "ebremesh: " << inPath << " -> " << outPath << "\n"
-              << "  vertices        " << fieldValue(output, "InputVertices") << " -> "
-              << fieldValue(output, "OutputVertices") << "\n"
-              << "  triangles       " << output->GetNumberOfPolys() << "\n"
-              << std::fixed << std::setprecision(2) << "  minimum angle   "
-              << fieldValue(output, "InputMinimumAngle") << " -> "
-              << fieldValue(output, "AchievedMinimumAngle") << " deg (target " << minAngle << ", "
-              << (reached ? "reached" : "NOT reached") << ")\n"
-              << std::scientific << std::setprecision(3) << "  max error       " << err
-              << " (certified two-sided bound; limit " << bound << ")\n"
-              << std::fixed << std::setprecision(2) << "  time            "
-              << fieldValue(output, "ElapsedSeconds") << " s\n";
-  }
-  if (!statsPath.empty())
-  {
-    std::ofstream js(statsPath);
-    if (!js)
-    {
-      std::cerr << "ebremesh: cannot write " << statsPath << "\n";
-      return 1;
-    }
-    js << "{\n  \"input\": \"" << inPath << "\",\n  \"output\": \"" << outPath << "\",\n";
-    js << std::setprecision(10);
-    for (const auto& it : items)
-    {
-      js << "  \"" << it.Key << "\": ";
-      if (std::isfinite(it.Value))
-        js << it.Value;
-      else
-        js << "null";
-      js << ",\n";
-    }
-    js << "  \"reached_min_angle\": " << (reached ? "true" : "false") << "\n}\n";
-  }
-  return 0;
+  if (!args.Quiet)
+    printSummary(args, output, reached);
+  if (!args.StatsPath.empty() && !writeStats(args, input, output, reached))
+    return Failure;
+  return Success;
 }
