@@ -378,6 +378,22 @@ bool abortRequested(vtkAlgorithm* self)
 
 // ---- 1. convert the input ----------------------------------------------------------------------
 
+// Calls visit(cell, n, ids) for each cell of `cells`: its cell id (counted from `firstId`), its
+// number of points and their ids.
+template <class Visit>
+void forEachCell(vtkCellArray* cells, vtkIdType firstId, Visit&& visit)
+{
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  vtkIdType cell = firstId;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    visit(cell, n, ids);
+  }
+}
+
 // Marks in `used` the points that the polygons and strips name. Every point a polygon or strip
 // names must exist and, being surface, be finite: checked before any triangulation sees the
 // coordinates. Polygons and strips with fewer than three points are dropped like vertex and line
@@ -390,12 +406,7 @@ bool markSurfacePoints(vtkErrorBoundedRemesh* self, vtkPolyData* input, std::vec
   vtkIdType badIds = 0, badIdExample = -1, triangles = 0;
   for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
+    forEachCell(cells, 0, [&](vtkIdType, vtkIdType n, const vtkIdType* ids) {
       triangles += n >= 3 ? n - 2 : 0;
       for (vtkIdType k = 0; n >= 3 && k < n; ++k)
         if (ids[k] < 0 || ids[k] >= np || ids[k] > VTK_INT_MAX)
@@ -405,7 +416,7 @@ bool markSurfacePoints(vtkErrorBoundedRemesh* self, vtkPolyData* input, std::vec
         }
         else
           used[ids[k]] = 1;
-    }
+    });
   }
   if (badIds > 0)
   {
@@ -460,25 +471,20 @@ bool copySurfacePoints(vtkErrorBoundedRemesh* self, vtkPolyData* input,
 // having fewer than three points.
 void addPolygons(vtkPolyData* input, Surface& surface, vtkIdType& triangulated, vtkIdType& tooShort)
 {
-  // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
-  vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkNew<vtkIdList> local;
   vtkNew<vtkPolygon> polygon;
-  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
+  // cell ids of vtkPolyData: vertices, lines, polygons, strips, in that order
+  const vtkIdType firstId = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  forEachCell(input->GetPolys(), firstId, [&](vtkIdType cell, vtkIdType n, const vtkIdType* ids) {
     if (n < 3)
     {
       ++tooShort;
-      continue;
+      return;
     }
     if (n == 3)
     {
       surface.add(cell, ids[0], ids[1], ids[2]);
-      continue;
+      return;
     }
     ++triangulated;
     // The polygon's points come from the checked copy, not from input->GetPoints():
@@ -497,29 +503,24 @@ void addPolygons(vtkPolyData* input, Surface& surface, vtkIdType& triangulated, 
       // fall back to a fan; bad shapes are the angle pass's business
       for (vtkIdType k = 1; k + 1 < n; ++k)
         surface.add(cell, ids[0], ids[k], ids[k + 1]);
-      continue;
+      return;
     }
     for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
       surface.add(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
-  }
+  });
 }
 
 // Adds the triangles of the input's strips to `surface`; counts the strips dropped for having
 // fewer than three points.
 void addStrips(vtkPolyData* input, Surface& surface, vtkIdType& tooShort)
 {
-  vtkIdType cell =
+  const vtkIdType firstId =
     input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfPolys();
-  auto it = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
+  forEachCell(input->GetStrips(), firstId, [&](vtkIdType cell, vtkIdType n, const vtkIdType* ids) {
     if (n < 3)
     {
       ++tooShort;
-      continue;
+      return;
     }
     // every other triangle of a strip turns the other way round
     for (vtkIdType k = 0; k + 2 < n; ++k)
@@ -527,7 +528,7 @@ void addStrips(vtkPolyData* input, Surface& surface, vtkIdType& tooShort)
         surface.add(cell, ids[k], ids[k + 1], ids[k + 2]);
       else
         surface.add(cell, ids[k + 1], ids[k], ids[k + 2]);
-  }
+  });
 }
 
 // Triangulates the input's polygons and strips into `surface`, with a warning for the cells
