@@ -268,16 +268,24 @@ std::string arrayLabel(const char* kind, int index, vtkAbstractArray* a)
                       : std::string("unnamed ") + kind + " array #" + std::to_string(index);
 }
 
+// How the arrays of `in` reach the output: point data interpolated, cell data copied.
+enum class Carry
+{
+  InterpolatedPointData,
+  CopiedCellData
+};
+
 // Copies into `out` the arrays of `in` that can be carried (shared, not copied), with their attribute
 // roles. Arrays named in `reserved` are the filter's own (listed in `replaced`); the others that
 // cannot be carried are listed, with the reason, in `skipped`: wrong length, not interpolable, ghost
 // flags, an attribute role `target` (the output's attributes) does not copy or interpolate (VTK's
 // flags, e.g. global ids), or the name of an array already carried (adding a second one by name
 // would replace it; the first that can be carried is). Unnamed arrays are carried.
-void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, bool interpolated,
+void selectArrays(vtkDataSetAttributes* in, vtkIdType tuples, Carry carry,
   const std::set<std::string>& reserved, vtkDataSetAttributes* target, vtkDataSetAttributes* out,
   std::vector<std::string>& skipped, std::vector<std::string>& replaced)
 {
+  const bool interpolated = carry == Carry::InterpolatedPointData;
   const char* kind = interpolated ? "point" : "cell";
   const int ctype = interpolated ? vtkDataSetAttributes::INTERPOLATE : vtkDataSetAttributes::COPYTUPLE;
   std::set<std::string> carried;
@@ -975,8 +983,8 @@ void carryPointData(vtkPolyData* input, vtkPolyData* output, const Surface& surf
 {
   vtkNew<vtkPointData> fromPD;
   if (!aborted)
-    selectArrays(input->GetPointData(), input->GetNumberOfPoints(), true, {},
-      output->GetPointData(), fromPD, skipped, replaced);
+    selectArrays(input->GetPointData(), input->GetNumberOfPoints(), Carry::InterpolatedPointData,
+      {}, output->GetPointData(), fromPD, skipped, replaced);
   if (fromPD->GetNumberOfArrays() == 0)
     return;
   const vtkIdType nOutPts = static_cast<vtkIdType>(result.points.size());
@@ -1006,7 +1014,7 @@ void carryCellData(vtkPolyData* input, vtkPolyData* output, const Surface& surfa
 {
   vtkNew<vtkCellData> fromCD;
   if (!aborted)
-    selectArrays(input->GetCellData(), input->GetNumberOfCells(), false,
+    selectArrays(input->GetCellData(), input->GetNumberOfCells(), Carry::CopiedCellData,
       { vtkErrorBoundedRemesh::MinimumAngleArrayName(),
         vtkErrorBoundedRemesh::ApproximationErrorArrayName() },
       output->GetCellData(), fromCD, skipped, replaced);
