@@ -17,3 +17,12 @@ vtk_module_link(ErrorBoundedRemesh::Filters
 vtk_module_set_properties(ErrorBoundedRemesh::Filters
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN 1)
+# The core is one file per part (Core/CoreSources.cmake), and its hot calls cross those files (the
+# distance descent, the bounds, the certificate store). Compiled apart, the elephant ran 2% slower
+# than the single file the core once was, with 1% fewer instructions; link-time optimisation did
+# not win it back. So the module compiles the core's files as one unit (a unity group), which
+# gives the compiler what the single file gave it; the files stay what a reader opens.
+set_source_files_properties(${ebr_core_sources} PROPERTIES UNITY_GROUP ebr_core)
+vtk_module_set_properties(ErrorBoundedRemesh::Filters
+  UNITY_BUILD ON
+  UNITY_BUILD_MODE GROUP)
