@@ -11,6 +11,7 @@
 // main: parseCommandLine and checkArguments (usage errors), checkFiles, readSurface,
 // configureFilter, runFilter (the filter's warnings and errors printed), writeSurface, then
 // printSummary and writeStats.
+#include "ebremeshPlyCheck.h"
 #include "vtkErrorBoundedRemesh.h"
 
 #include "vtkAlgorithm.h"
@@ -21,6 +22,8 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
@@ -357,12 +360,36 @@ bool checkFiles(const Arguments& args)
   return true;
 }
 
+// Catches VTK's generic warnings while it is the output window (scoped): the legacy reader reports
+// a body shorter than its counts only that way, not as a warning of the reader object.
+class GenericWarningCatcher : public vtkOutputWindow
+{
+public:
+  static GenericWarningCatcher* New();
+  vtkTypeMacro(GenericWarningCatcher, vtkOutputWindow);
+  void DisplayGenericWarningText(const char* text) override
+  {
+    std::string msg = text ? text : "";
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
+      msg.pop_back();
+    const auto nl = msg.find_last_of('\n');
+    this->Caught.push_back(nl == std::string::npos ? msg : msg.substr(nl + 1));
+  }
+  std::vector<std::string> Caught;
+
+protected:
+  GenericWarningCatcher() = default;
+};
+vtkStandardNewMacro(GenericWarningCatcher);
+
 // Prints that `path` cannot be read or written (`what`), with the first error of `log` if any.
 void printCannot(const char* what, const std::string& path, const MessageLog& log)
 {
   std::cerr << "ebremesh: cannot " << what << " " << path;
   if (!log.Errors.empty())
     std::cerr << ": " << log.Errors.front();
+  else if (!log.Warnings.empty())
+    std::cerr << ": " << log.Warnings.front();
   std::cerr << "\n";
 }
 
@@ -397,7 +424,16 @@ vtkPolyData* readSurface(
   else if (format == "vtk")
     reader = fileReader<vtkPolyDataReader>(path);
   else if (format == "ply")
+  {
+    // (VTK's PLY reader trusts the header: a file that lies about its counts crashes it)
+    const std::string problem = ebremesh::checkPlyFile(path);
+    if (!problem.empty())
+    {
+      std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
+      return nullptr;
+    }
     reader = fileReader<vtkPLYReader>(path);
+  }
   else if (!(reader = geometryIO(format, path, nullptr, why)))
   {
     std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
@@ -405,9 +441,18 @@ vtkPolyData* readSurface(
   }
   MessageLog log;
   log.watch(reader);
-  reader->Update();
+  {
+    vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+    vtkNew<GenericWarningCatcher> catcher;
+    vtkOutputWindow::SetInstance(catcher);
+    reader->Update();
+    vtkOutputWindow::SetInstance(previous);
+    log.Warnings.insert(log.Warnings.end(), catcher->Caught.begin(), catcher->Caught.end());
+  }
   vtkPolyData* input = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!log.Errors.empty() || !input)
+  // (a reader's warning is a failure too: the legacy reader only warns where a file ends before
+  // the counts it announces, and returns what it had)
+  if (!log.Errors.empty() || !log.Warnings.empty() || !input)
   {
     printCannot("read", path, log);
     return nullptr;

@@ -63,4 +63,18 @@ string(FIND "${last_err}" "non-manifold edge" pos)
 if(pos LESS 0)
   message(FATAL_ERROR "no clear message for non-manifold input: ${last_err}")
 endif()
+# files that lie about their contents: exit 1 with the file named, never a crash or a silent
+# partial read (a PLY header announcing more vertices than it holds, and without its end: VTK's
+# reader asserted; a legacy file ending before its counts: VTK's reader only warned and returned
+# what it had)
+file(WRITE "${WORK}/lying.ply" "ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\nproperty float y\nproperty float z\nelement face 10\nproperty list uchar int vertex_indices\n0 0 0\n1 0 0\n")
+file(WRITE "${WORK}/short.ply" "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+file(WRITE "${WORK}/short.vtk" "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET POLYDATA\nPOINTS 5 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 3 12\n3 0 1 2\n")
+foreach(f lying.ply short.ply short.vtk)
+  expect_exit(1 "${EBREMESH}" "${WORK}/${f}" "${WORK}/x.vtp")
+  string(FIND "${last_err}" "cannot read ${WORK}/${f}:" pos)
+  if(pos LESS 0)
+    message(FATAL_ERROR "no clear message for ${f}: ${last_err}")
+  endif()
+endforeach()
 message(STATUS "ebremesh CLI: all checks passed")
