@@ -11,7 +11,7 @@
 // main: parseCommandLine and checkArguments (usage errors), checkFiles, readSurface,
 // configureFilter, runFilter (the filter's warnings and errors printed), writeSurface, then
 // printSummary and writeStats.
-#include "ebremeshPlyCheck.h"
+#include "ebremeshFileCheck.h"
 #include "vtkErrorBoundedRemesh.h"
 
 #include "vtkAlgorithm.h"
@@ -433,6 +433,11 @@ vtkPolyData* readSurface(
       return nullptr;
     }
     reader = fileReader<vtkPLYReader>(path);
+  }
+  else if (format == "stl" && !(why = ebremesh::checkStlFile(path)).empty())
+  {
+    std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
+    return nullptr;
   }
   else if (!(reader = geometryIO(format, path, nullptr, why)))
   {

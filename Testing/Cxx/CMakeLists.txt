@@ -47,9 +47,9 @@ add_test(NAME cli.ebremesh COMMAND ${CMAKE_COMMAND}
 set_tests_properties(cli.ebremesh PROPERTIES LABELS "cli" TIMEOUT 600)
 
 # ---- ebremesh's PLY pre-check against broken files, with VTK's reader on what it accepts -----------
-add_executable(TestPlyCheck TestPlyCheck.cxx ${PROJECT_SOURCE_DIR}/Applications/ebremeshPlyCheck.cxx)
-target_include_directories(TestPlyCheck PRIVATE ${PROJECT_SOURCE_DIR}/Applications)
-target_compile_definitions(TestPlyCheck PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
-target_link_libraries(TestPlyCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
-add_test(NAME cli.plycheck COMMAND TestPlyCheck WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.plycheck PROPERTIES LABELS "cli" TIMEOUT 600)
+add_executable(TestFileCheck TestFileCheck.cxx ${PROJECT_SOURCE_DIR}/Applications/ebremeshFileCheck.cxx)
+target_include_directories(TestFileCheck PRIVATE ${PROJECT_SOURCE_DIR}/Applications)
+target_compile_definitions(TestFileCheck PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
+target_link_libraries(TestFileCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
+add_test(NAME cli.filecheck COMMAND TestFileCheck WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.filecheck PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ebremesh's PLY pre-check (Applications/ebremeshPlyCheck.h) against broken files: lying headers,
+// ebremesh's file checks (Applications/ebremeshFileCheck.h) against broken files. PLY: lying headers,
 // truncation at every part of the file, random bytes. Every file the check accepts is then read by
 // vtkPLYReader in this process, so a file that would crash the reader crashes this test; every
 // valid file must be accepted.
 #include "TestHarness.h"
 
-#include "ebremeshPlyCheck.h"
+#include "ebremeshFileCheck.h"
 
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
@@ -156,6 +156,31 @@ TEST_CASE(RandomBytesNeverCrashTheReader)
     }
     CHECK(accepted < 300); // (some flips leave a valid file: a coordinate changed)
   }
+  std::remove(Scratch.c_str());
+}
+
+TEST_CASE(ShortBinaryStlIsRefused)
+{
+  // a binary STL of n triangles: 80 bytes of header, the count, 50 bytes a triangle
+  auto stl = [](uint32_t count, size_t triangles) {
+    std::string b(80, 'x');
+    for (int k = 0; k < 4; ++k)
+      b += static_cast<char>((count >> (8 * k)) & 0xff);
+    b += std::string(50 * triangles, '\0');
+    return b;
+  };
+  auto check = [](const std::string& bytes) {
+    writeAll(bytes);
+    return ebremesh::checkStlFile(Scratch);
+  };
+  CHECK(check(stl(12, 12)).empty());
+  CHECK(check(stl(12, 12) + "trailing bytes").empty()); // (some writers pad)
+  CHECK(check(stl(0, 0)).empty());
+  CHECK(!check(stl(12, 11)).empty());
+  CHECK(!check(stl(0xffffffffu, 3)).empty());
+  CHECK(!check(stl(12, 12).substr(0, 60)).empty());
+  CHECK(!check("").empty());
+  CHECK(check("solid ascii\nendsolid ascii\n").empty()); // (ASCII: the reader's own)
   std::remove(Scratch.c_str());
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file ebremeshPlyCheck.h
- * @brief What ebremesh checks in a PLY file before VTK's reader sees it.
+ * @file ebremeshFileCheck.h
+ * @brief What ebremesh checks in a PLY or STL file before VTK's reader sees it.
  *
  * vtkPLYReader (VTK 9.2) trusts the header: a header without end_header, or a body shorter than the
  * header's element counts say, makes it assert (ASCII) or read past its buffers and corrupt the
@@ -18,8 +18,8 @@
  * list count must lie in [0, MaxListLength]. What the reader then returns (point ids out of range,
  * NaN coordinates) is the filter's to check.
  */
-#ifndef ebremeshPlyCheck_h
-#define ebremeshPlyCheck_h
+#ifndef ebremeshFileCheck_h
+#define ebremeshFileCheck_h
 
 #include <string>
 
@@ -32,6 +32,12 @@ constexpr long MaxListLength = 1 << 20;
 /// Empty when the file can be handed to vtkPLYReader; else what is wrong with it (one sentence,
 /// without the file name).
 std::string checkPlyFile(const std::string& path);
+
+/// STL: a binary file (one that does not start with "solid") must hold the 50 bytes of each of
+/// the triangles its header counts; VTK's reader returns the triangles a short file has, a part
+/// of the surface read as if it were all of it. Empty when the file is fine (or ASCII), else what
+/// is wrong with it.
+std::string checkStlFile(const std::string& path);
 } // namespace ebremesh
 
 #endif

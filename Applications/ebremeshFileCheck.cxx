@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //
-// The PLY pre-check of ebremesh (ebremeshPlyCheck.h): the header parsed, the body walked row by
-// row the way vtkPLY reads it, every count checked against what the file holds.
-#include "ebremeshPlyCheck.h"
+// The file checks of ebremesh (ebremeshFileCheck.h). PLY: the header parsed, the body walked row by
+// row the way vtkPLY reads it, every count checked against what the file holds. STL: the binary
+// triangle count against the file's size.
+#include "ebremeshFileCheck.h"
 
 #include <cerrno>
 #include <cstdint>
@@ -363,5 +364,28 @@ std::string checkPlyFile(const std::string& path)
     return problem;
   return format == Format::Ascii ? checkAsciiBody(data, body, elements)
                                  : checkBinaryBody(data, body, elements, format == Format::BinaryBigEndian);
+}
+
+std::string checkStlFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in)
+    return "it cannot be opened";
+  const long long size = static_cast<long long>(in.tellg());
+  in.seekg(0);
+  char head[84] = {};
+  in.read(head, 84);
+  const long long got = in.gcount();
+  if (got >= 5 && std::strncmp(head, "solid", 5) == 0)
+    return std::string(); // (ASCII: the reader stops where the text stops)
+  if (got < 84)
+    return "it is shorter than a binary STL header (84 bytes) and is not an ASCII STL";
+  const auto* b = reinterpret_cast<const unsigned char*>(head + 80);
+  const long long count = static_cast<long long>(b[0]) | static_cast<long long>(b[1]) << 8 |
+    static_cast<long long>(b[2]) << 16 | static_cast<long long>(b[3]) << 24;
+  if (84 + 50 * count > size)
+    return "its header counts " + std::to_string(count) + " triangles, but the file holds only " +
+      std::to_string((size - 84) / 50);
+  return std::string();
 }
 } // namespace ebremesh
