@@ -38,8 +38,8 @@
  *    apart by WeldDuplicatePoints off) are kept: they are bad triangles the angle pass removes.
  *  - The surface must be 2-manifold (an edge shared by at most two triangles, the triangles around a
  *    point forming one fan): otherwise the filter fails with an error naming how many edges or
- *    points are at fault and one example point id (and, if points were welded, how to keep them
- *    apart).
+ *    points are at fault and one example (an edge by its two point ids, or a point id; and, if
+ *    points were welded, how to keep them apart).
  *  - More than VTK_INT_MAX points, or polygons and strips making more than VTK_INT_MAX triangles,
  *    are an error (the core indexes with int).
  *  - Points used by the surface must have finite coordinates: NaN or infinite ones are an error that
@@ -77,7 +77,7 @@
  * `AchievedMaximumError` (certified, both directions), `InputMinimumAngle`, `InputVertices`,
  * `OutputVertices`, `WeldedPoints`, the operator counts `SimplificationCollapses`, `Collapses`,
  * `Relocations`, `Splits`, `Flips`, `CoarseningCollapses`, and `FacesBelowMinimumAngle`,
- * `ElapsedSeconds`.
+ * `Threads` (how many ran), `ElapsedSeconds`.
  *
  * With PassInputArrays (default on), the input's arrays are carried over: point data is interpolated
  * at each output vertex's closest point on the input (linear on the input triangle there), cell data
@@ -226,8 +226,8 @@ public:
    * angle of the new patch above max(MinimumAngle, SimplificationAngleGuard) within the bound. With
    * FinalRelocation on, a relocation pass follows and the coarsening runs a second time. It removes
    * vertices that the angle pass's splits and the simplification left and that neither the bound nor
-   * the angle needs (on the benchmark meshes 12% fewer output vertices at 30 degrees, 11% at 35, 3% at
-   * 40, for 10-15% more time: docs/BENCHMARKS.md). Like the simplification it changes the whole
+   * the angle needs (on the benchmark meshes about 12% fewer output vertices at 30 degrees, 11% at 35 and
+   * 4% at 40: docs/BENCHMARKS.md). Like the simplification it changes the whole
    * surface: it runs only when InitialSimplification is on. Default on.
    */
   vtkSetMacro(Coarsening, bool);
@@ -280,8 +280,8 @@ public:
    * triangles it touches, the self-intersection test) and that decide batches of the next edges
    * of the simplification and coarsening queues, of the next faces of the angle pass and of the
    * next vertices of the final relocation (the batches are the same on any number of threads); 0
-   * (default) means the machine's hardware threads, at most 2; more than the machine's hardware
-   * threads gives that many. The output and its arrays do not depend on it (the field data Threads
+   * (default) means the machine's hardware threads, at most 2; a larger number is capped at the
+   * machine's hardware threads (more would only spin against each other). The output and its arrays do not depend on it (the field data Threads
    * says how many ran). The locator is queried by one thread at a time; progress is reported from
    * the calling thread. Range [0, 16].
    */

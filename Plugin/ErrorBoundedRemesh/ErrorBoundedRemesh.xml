@@ -168,8 +168,8 @@
           Coarsen after the angle pass: collapse every edge, shortest first, whose collapse keeps each
           angle of the new patch above max(Minimum Angle, Simplification Angle Guard) within the
           bound. With Final Relocation on, a relocation pass follows and the coarsening runs a second
-          time. On the benchmark meshes: 12% fewer output vertices at 30 degrees, 11% at 35, 3% at
-          40, for 10-15% more time. It changes the whole surface, like the simplification, and runs
+          time. On the benchmark meshes: about 12% fewer output vertices at 30 degrees, 11% at 35 and
+          4% at 40. It changes the whole surface, like the simplification, and runs
           only when Initial Simplification is on. Default on.
         </Documentation>
       </IntVectorProperty>
@@ -238,8 +238,8 @@
           input triangles it touches, the self-intersection test) and that decide batches of the
           next edges of the simplification and coarsening queues, of the next faces of the angle
           pass and of the next vertices of the final relocation (the batches are the same on any
-          number of threads); 0 (default) means the machine's hardware threads, at most 2; more
-          than the machine's hardware threads gives that many. The output and its arrays do not
+          number of threads); 0 (default) means the machine's hardware threads, at most 2; a larger
+          number is capped at the machine's hardware threads. The output and its arrays do not
           depend on it (the field data Threads says how many ran). The locator is queried by one
           thread at a time; progress is reported from the calling thread. Range [0, 16].
         </Documentation>
