@@ -376,7 +376,22 @@ std::string checkStlFile(const std::string& path)
   char head[84] = {};
   in.read(head, 84);
   const long long got = in.gcount();
-  if (got >= 5 && std::strncmp(head, "solid", 5) == 0)
+  // VTK's reader tells binary from ASCII by the bytes, not by the word "solid", which many binary
+  // exporters write into their header: a file whose first 256 bytes are all text is ASCII
+  bool text = got >= 5 && std::strncmp(head, "solid", 5) == 0;
+  if (text)
+  {
+    char more[256] = {};
+    in.clear();
+    in.seekg(0);
+    in.read(more, 256);
+    for (std::streamsize k = 0; k < in.gcount() && text; ++k)
+    {
+      const unsigned char ch = static_cast<unsigned char>(more[k]);
+      text = ch == '\t' || ch == '\n' || ch == '\r' || (ch >= 32 && ch < 127);
+    }
+  }
+  if (text)
     return std::string(); // (ASCII: the reader stops where the text stops)
   if (got < 84)
     return "it is shorter than a binary STL header (84 bytes) and is not an ASCII STL";

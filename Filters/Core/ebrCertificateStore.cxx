@@ -155,8 +155,11 @@ std::string CertificateStore::validate(const Mesh& remesh, double bound) const
     if (!remesh.isDeletedFace(f) && !inRange(FaceBound[f]))
       fail() << "face " << f << " has bound " << FaceBound[f] << "; ";
   for (int v = 0; v < nv && problems < 8; ++v)
+    // (a vertex's distance is a hint for the descents, not a bound: a split's midpoint is measured,
+    // not certified, and may lie a rounding past the bound)
     if (!remesh.isDeletedVertex(v) && !remesh.isIsolated(v) &&
-      (!inRange(VertexDistance[v].D) || VertexDistance[v].F < 0 || VertexDistance[v].F >= nt))
+      (!std::isfinite(VertexDistance[v].D) || VertexDistance[v].D < 0 || VertexDistance[v].F < 0 ||
+        VertexDistance[v].F >= nt))
       fail() << "vertex " << v << " has distance " << VertexDistance[v].D << " to input face "
              << VertexDistance[v].F << "; ";
   for (int t = 0; t < nt && problems < 8; ++t)

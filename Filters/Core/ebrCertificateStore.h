@@ -13,9 +13,11 @@
  *  - per remesh face, the input faces that may name it as a witness (back-references; they may be
  *    stale or repeated, isWitness() tells).
  *
- * Invariants (validate()): every live face has a bound, every input face at least one witness, each
- * a live face, its list sorted without repeats and named back by that face; every bound is finite,
- * at least 0 and at most the bound the run certifies. Hence the two-sided Hausdorff distance of
+ * Invariants (validate()): every live face's bound and every input face's bound is finite, at least
+ * 0 and at most the bound the run certifies; every input face has at least one witness, each a live
+ * face, its list sorted without repeats and named back by that face; every vertex has a finite
+ * distance and an input face. (That a face's bound was written at all, rather than left at 0 when
+ * the store grew, is not something the store can see: the sampling checks of the tests can.) Hence the two-sided Hausdorff distance of
  * M_R and M_I is at most the largest stored bound. An operator keeps them by commit() with a
  * certificate that re-bounds every face it makes and every input face that named a face it
  * replaces; a split by commitSplit(), which needs no new bound (its halves are parts of the faces

@@ -181,6 +181,13 @@ TEST_CASE(ShortBinaryStlIsRefused)
   CHECK(!check(stl(12, 12).substr(0, 60)).empty());
   CHECK(!check("").empty());
   CHECK(check("solid ascii\nendsolid ascii\n").empty()); // (ASCII: the reader's own)
+  // a binary file whose header starts with "solid", as many exporters write it
+  std::string solid = stl(12, 11);
+  solid.replace(0, 5, "solid");
+  CHECK(!check(solid).empty());
+  solid = stl(12, 12);
+  solid.replace(0, 5, "solid");
+  CHECK(check(solid).empty());
   std::remove(Scratch.c_str());
 }
 
