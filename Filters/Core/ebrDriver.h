@@ -126,7 +126,7 @@ private:
   };
   int selectAngleBatch(AngleJob* jobs);
   struct Decision;
-  struct OpScratch;
+  struct OpScratch; // (what deciding an operator writes, one per thread: below)
   bool decideCheapOperator(AngleJob& j, Decision& q, OpScratch& x, bool track);
   bool isSharpBoundaryCorner(int apex);
   void treatFace(AngleJob& j, Decision& q, Box& wrote);
@@ -159,7 +159,6 @@ private:
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
   double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }
-  struct OpScratch;
   /// `x`: the scratch of the thread that decides (see OpScratch); `read` (if given) grows by every
   /// place of the remesh the decision looked at beyond the proposal's own faces.
   bool certify(const Proposal& p, Certificate& c, OpScratch& x, Box* read = nullptr);
