@@ -3,7 +3,7 @@
 //
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
 //            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--no-coarsening]
-//            [--keep-duplicate-points] [--no-input-arrays] [--threads N] [--quiet]
+//            [--keep-duplicate-points] [--refuse-non-manifold] [--no-input-arrays] [--threads N] [--quiet]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
@@ -66,6 +66,8 @@ const char* Usage =
   "  --no-coarsening          skip the coarsening after the angle pass (more vertices, faster)\n"
   "  --keep-duplicate-points  do not weld points with identical coordinates (STL files are\n"
   "                           triangle soups: welding makes them one surface)\n"
+  "  --refuse-non-manifold    fail on non-manifold input instead of remeshing it with its\n"
+  "                           non-manifold edges and points kept in place\n"
   "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
   "  --threads N              threads that certify the bounds (default 0: the machine's, at most\n"
   "                           2; the output does not depend on it)\n"
@@ -214,6 +216,7 @@ struct Arguments
   bool Simplify = true;
   bool Coarsen = true;
   bool Weld = true;
+  bool RefuseNonManifold = false;
   bool Arrays = true;
 };
 
@@ -236,6 +239,7 @@ const FlagOption FlagOptions[] = { { "--quiet", &Arguments::Quiet, true },
   { "--no-simplification", &Arguments::Simplify, false },
   { "--no-coarsening", &Arguments::Coarsen, false },
   { "--keep-duplicate-points", &Arguments::Weld, false },
+  { "--refuse-non-manifold", &Arguments::RefuseNonManifold, true },
   { "--no-input-arrays", &Arguments::Arrays, false } };
 
 template <class Option, size_t N>
@@ -483,6 +487,7 @@ void configureFilter(vtkErrorBoundedRemesh* remesh, vtkPolyData* input, const Ar
   remesh->SetInitialSimplification(args.Simplify);
   remesh->SetCoarsening(args.Coarsen);
   remesh->SetWeldDuplicatePoints(args.Weld);
+  remesh->SetRefuseNonManifoldInput(args.RefuseNonManifold);
   remesh->SetPassInputArrays(args.Arrays);
   remesh->SetNumberOfThreads(static_cast<int>(args.Threads));
 }
@@ -588,6 +593,8 @@ std::vector<StatsItem> statsItems(const Arguments& args, vtkPolyData* input, vtk
     { "coarsening_collapses", fieldValue(output, "CoarseningCollapses") },
     { "seconds", fieldValue(output, "ElapsedSeconds") },
     { "threads", fieldValue(output, "Threads") },
+    { "non_manifold_edges", fieldValue(output, "NonManifoldEdges") },
+    { "non_manifold_points", fieldValue(output, "NonManifoldPoints") },
   };
 }
 

@@ -64,7 +64,8 @@ std::string withPropertyNames(std::string w)
 {
   const std::pair<const char*, const char*> names[] = { { "Options::maxVertices",
                                                           "MaximumNumberOfVertices" },
-    { "Options::maxOperations", "MaximumNumberOfIterations" } };
+    { "Options::maxOperations", "MaximumNumberOfIterations" },
+    { "refuseNonManifold", "RefuseNonManifoldInput" } };
   for (const auto& n : names)
   {
     const auto at = w.find(n.first);
@@ -92,6 +93,7 @@ ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surfa
   opt.initialSimplification = p.InitialSimplification;
   opt.simplificationAngleGuard = p.SimplificationAngleGuard;
   opt.allowFlips = p.AllowFlips;
+  opt.refuseNonManifold = p.RefuseNonManifoldInput;
   opt.coarsening = p.Coarsening;
   opt.finalRelocation = p.FinalRelocation;
   opt.maxVertices = p.MaximumNumberOfVertices;
@@ -182,7 +184,7 @@ int vtkErrorBoundedRemesh::RequestData(
   LocatorQuery query(triangles, 4.0 * frame.ErrorBound);
   // 4. run the core
   const CoreProperties properties{ this->MinimumAngle, this->InitialSimplification,
-    this->SimplificationAngleGuard, this->AllowFlips, this->Coarsening, this->FinalRelocation,
+    this->SimplificationAngleGuard, this->AllowFlips, this->RefuseNonManifoldInput, this->Coarsening, this->FinalRelocation,
     this->MaximumNumberOfVertices, this->MaximumNumberOfIterations, this->CertificationDepth,
     this->NumberOfThreads };
   ebr::Result result;
@@ -218,6 +220,7 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
      << (this->HausdorffDistanceMode == ABSOLUTE_DISTANCE ? "Absolute" : "RelativeToDiagonal") << "\n";
   os << indent << "InitialSimplification: " << this->InitialSimplification << "\n";
   os << indent << "WeldDuplicatePoints: " << this->WeldDuplicatePoints << "\n";
+  os << indent << "RefuseNonManifoldInput: " << this->RefuseNonManifoldInput << "\n";
   os << indent << "PassInputArrays: " << this->PassInputArrays << "\n";
   os << indent << "SimplificationAngleGuard: " << this->SimplificationAngleGuard << "\n";
   os << indent << "AllowFlips: " << this->AllowFlips << "\n";

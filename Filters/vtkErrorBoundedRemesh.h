@@ -36,10 +36,15 @@
  *    a triangle with the same three points as an earlier one (either orientation) is dropped with a
  *    warning. Zero-area triangles with three distinct points (collinear, or coincident points kept
  *    apart by WeldDuplicatePoints off) are kept: they are bad triangles the angle pass removes.
- *  - The surface must be 2-manifold (an edge shared by at most two triangles, the triangles around a
- *    point forming one fan): otherwise the filter fails with an error naming how many edges or
- *    points are at fault and one example (an edge by its two point ids, or a point id; and, if
- *    points were welded, how to keep them apart).
+ *  - Non-manifold surfaces (an edge shared by more than two triangles, or the triangles around a
+ *    point forming more than one fan) are remeshed: the surface is cut there into manifold sheets,
+ *    the cut edges and their points stay as they are, the sheets are remeshed around them and glued
+ *    back, so the output has exactly the input's non-manifold edges and points (field data
+ *    `NonManifoldEdges`, `NonManifoldPoints`) and a warning gives their numbers. Triangles with all
+ *    their corners on cuts cannot change: where one is below MinimumAngle it stays so (its
+ *    `MinimumAngle` cell value shows it). RefuseNonManifoldInput on makes such input an error naming
+ *    how many edges or points are at fault and one example (an edge by its two point ids, or a
+ *    point id; and, if points were welded, how to keep them apart).
  *  - More than VTK_INT_MAX points, or polygons and strips making more than VTK_INT_MAX triangles,
  *    are an error (the core indexes with int).
  *  - Points used by the surface must have finite coordinates: NaN or infinite ones are an error that
@@ -77,7 +82,8 @@
  * `AchievedMaximumError` (certified, both directions), `InputMinimumAngle`, `InputVertices`,
  * `OutputVertices`, `WeldedPoints`, the operator counts `SimplificationCollapses`, `Collapses`,
  * `Relocations`, `Splits`, `Flips`, `CoarseningCollapses`, and `FacesBelowMinimumAngle`,
- * `Threads` (how many ran), `ElapsedSeconds`.
+ * `ElapsedSeconds`, `Threads` (how many ran), `NonManifoldEdges` and `NonManifoldPoints` (of the
+ * input, kept in the output).
  *
  * With PassInputArrays (default on), the input's arrays are carried over: point data is interpolated
  * at each output vertex's closest point on the input (linear on the input triangle there), cell data
@@ -203,6 +209,18 @@ public:
 
   ///@{
   /**
+   * Refuse non-manifold input (edges of more than two triangles, points whose triangles form more
+   * than one fan) with an error, instead of remeshing it with the non-manifold edges and points
+   * kept in place. Default off: such surfaces come from scanners, CAD exporters and marching cubes,
+   * and are remeshed.
+   */
+  vtkSetMacro(RefuseNonManifoldInput, bool);
+  vtkGetMacro(RefuseNonManifoldInput, bool);
+  vtkBooleanMacro(RefuseNonManifoldInput, bool);
+  ///@}
+
+  ///@{
+  /**
    * Carry the input's arrays to the output: point data interpolated at each output vertex's
    * closest point on the input, cell data copied from the input cell closest to each output cell's
    * centroid, field data copied. Arrays that cannot be carried are named in a warning. Off: the
@@ -312,6 +330,7 @@ protected:
   int HausdorffDistanceMode = RELATIVE_TO_DIAGONAL;
   bool InitialSimplification = true;
   bool WeldDuplicatePoints = true;
+  bool RefuseNonManifoldInput = false;
   bool PassInputArrays = true;
   double SimplificationAngleGuard = 10.0;
   bool AllowFlips = true;

@@ -240,7 +240,8 @@ OutputAngles measureAngles(vtkErrorBoundedRemesh* self, const ebr::Result& resul
 const char* const SummaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBound",
   "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
   "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
-  "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads" };
+  "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads", "NonManifoldEdges",
+  "NonManifoldPoints" };
 
 // After an abort, point and cell data are not carried: that is a closest-point query per output
 // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
@@ -388,7 +389,8 @@ void writeSummary(double minimumAngleTarget, double errorBound, vtkIdType welded
     static_cast<double>(s.collapses), static_cast<double>(s.relocations + s.finalRelocations),
     static_cast<double>(s.splits), static_cast<double>(s.flips),
     static_cast<double>(s.coarseningCollapses), static_cast<double>(angles.Below), s.seconds,
-    static_cast<double>(s.threads) };
+    static_cast<double>(s.threads), static_cast<double>(s.nonManifoldEdges),
+    static_cast<double>(s.nonManifoldVertices) };
   static_assert(
     sizeof(values) / sizeof(values[0]) == sizeof(SummaryNames) / sizeof(SummaryNames[0]),
     "one value per summary name");

@@ -217,6 +217,7 @@ struct CoreProperties
   bool InitialSimplification;
   double SimplificationAngleGuard;
   bool AllowFlips;
+  bool RefuseNonManifoldInput;
   bool Coarsening;
   bool FinalRelocation;
   int MaximumNumberOfVertices;

@@ -261,7 +261,7 @@ void Mesh::removeLoop(int h0)
 // ------------------------------------------------------------------------------------------------
 bool Mesh::isFlipOk(int e) const
 {
-  if (EDeleted[e] || isBoundaryEdge(e))
+  if (EDeleted[e] || isBoundaryEdge(e) || isGluedEdge(e))
     return false;
   const int h = 2 * e, o = h ^ 1;
   const int va = HTo[o], vb = HTo[h];
@@ -272,6 +272,29 @@ bool Mesh::isFlipOk(int e) const
   if (valence(va) <= minValence(va) || valence(vb) <= minValence(vb))
     return false;
   return true;
+}
+
+bool Mesh::isGluedEdge(int e) const
+{
+  const int a = HTo[2 * e + 1], b = HTo[2 * e];
+  if (!VLocked[a] || !VLocked[b] || (VCopy[a] == a && VCopy[b] == b))
+    return false;
+  int ca = a;
+  do
+  {
+    if (VOut[ca] != Invalid)
+    {
+      int h = VOut[ca], s = h;
+      do
+      {
+        if (h >> 1 != e && sameSurfaceVertex(HTo[h], b))
+          return true;
+        h = rotate(h);
+      } while (h != s);
+    }
+    ca = VCopy[ca];
+  } while (ca != a);
+  return false;
 }
 
 bool Mesh::surfaceNeighbours(int a, int b) const

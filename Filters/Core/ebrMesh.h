@@ -77,7 +77,7 @@ public:
     bool ok = true;
     std::string message;
     int nonManifoldEdges = 0;   ///< edges with more than two incident faces
-    int nonManifoldVertices = 0; ///< vertices whose faces form more than one fan
+    int nonManifoldVertices = 0; ///< points whose faces form more than one fan, even joined across non-manifold edges
     int exampleEdge[2] = { Invalid, Invalid };
     int exampleVertex = Invalid;
     int seamEdges = 0;           ///< edges where no consistent orientation exists (non-orientable)
@@ -91,9 +91,23 @@ public:
    * lowest face's on a tie). Where that is impossible (a non-orientable surface) the
    * offending edges become "seams": the surface is cut there, the vertices on the cut are duplicated and
    * marked locked, and `originalVertex()` maps every copy back to its input id so the output can be
-   * glued back together. Non-manifold edges or vertices make the build fail.
+   * glued back together.
+   *
+   * Non-manifold edges and vertices make the build fail with NonManifold::Refuse. With
+   * NonManifold::Cut the surface is cut the same way there: no two faces of an edge with more than
+   * two are neighbours across it, each fan around a point is a vertex of its own, and the vertices on
+   * a cut are locked copies. Faces of such an edge that still share both of its ends after the cut
+   * (a fin on a sheet: the sheet's two faces) keep it as an interior edge; isGluedEdge() tells the
+   * operators not to flip or split it, so that glued back the output has the input's non-manifold
+   * edges and vertices.
    */
-  BuildReport fromTriangles(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris);
+  enum class NonManifold
+  {
+    Refuse,
+    Cut
+  };
+  BuildReport fromTriangles(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
+    NonManifold nonManifold = NonManifold::Refuse);
 
   // ---- sizes and status ------------------------------------------------------------------------
   int vertexCapacity() const { return static_cast<int>(VPos.size()); }
@@ -155,6 +169,12 @@ public:
   int nextCopy(int v) const { return VCopy[v]; }
   /// True if a and b are one vertex of the surface with its seams glued back (a == b, or two copies).
   bool sameSurfaceVertex(int a, int b) const { return a == b || (VCopy[a] != a && VOrig[a] == VOrig[b]); }
+  /**
+   * True if edge e joins two locked copies whose glued points are joined by another edge as well:
+   * one of the several sheets of a non-manifold edge. Flipping or splitting it would change the
+   * glued surface's non-manifold edges, so the operators leave it alone.
+   */
+  bool isGluedEdge(int e) const;
   int faceVersion(int f) const { return FVersion[f]; }
   void touchFace(int f) { ++FVersion[f]; }
 
@@ -215,7 +235,7 @@ private:
   // the steps of fromTriangles() that make the mesh (ebrMeshBuild.cxx)
   template <class Copies>
   std::vector<int> buildVertices(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& tris,
-    Copies& copies, const std::vector<uint8_t>& seamEdge);
+    Copies& copies, const std::vector<uint8_t>& cut);
   bool buildHalfedges(
     const std::vector<std::array<int, 3>>& tris, const std::vector<int>& cornerVertex, BuildReport& rep);
   void linkBoundaries();

@@ -2,13 +2,16 @@
 //
 // Building the half-edge mesh from a triangle list: Mesh::fromTriangles() and its steps
 //  1. dropRepeatedVertexFaces()  triangles that repeat a point are left out (counted);
-//  2. findEdgeNeighbours()       the faces across each edge; more than two: non-manifold, refused;
+//  2. findEdgeNeighbours()       the faces across each edge; more than two: a non-manifold edge,
+//                                refused, or cut (no face is a neighbour across it);
 //  3. orientComponents()         one orientation per component, the majority's;
-//     findSeams()                edges whose two faces still disagree (non-orientable surfaces);
-//  4. findVertexCopies()         the fans around each point; several fans: non-manifold, refused;
-//                                a seam cuts a point into copies;
-//  5. Mesh::buildVertices()      one vertex per (point, copy), copies linked in a ring, seam
-//                                vertices locked;
+//     findCuts()                 edges whose two faces still disagree (seams of non-orientable
+//                                surfaces), and the non-manifold edges;
+//  4. findVertexCopies()         the fans around each point; several fans even across the
+//                                non-manifold edges: a non-manifold vertex, refused or cut; a cut
+//                                splits a point into copies;
+//  5. Mesh::buildVertices()      one vertex per (point, copy), copies linked in a ring, the
+//                                vertices on a cut and of points with several copies locked;
 //  6. Mesh::buildHalfedges()     edges and faces; linkBoundaries() the boundary loops.
 // (The sorts are counting sorts on a point id first: sortByLeadingKey.)
 #include "ebrMesh.h"
@@ -100,9 +103,10 @@ std::vector<EdgeUse> sortedEdgeUses(const Triangles& tris, int np)
   return uses;
 }
 
-// 2. Edge uses, sorted: edges with more than two faces are non-manifold.
+// 2. Edge uses, sorted: edges with more than two faces are non-manifold, and have no neighbours.
 // across[3 f + k]: the (face, corner edge) across edge k of face f, or Invalid.
-bool findEdgeNeighbours(const Triangles& tris, int np, std::vector<int>& across, Mesh::BuildReport& rep)
+bool findEdgeNeighbours(const Triangles& tris, int np, std::vector<int>& across, Mesh::NonManifold policy,
+  Mesh::BuildReport& rep)
 {
   const int nf = static_cast<int>(tris.size());
   const std::vector<EdgeUse> uses = sortedEdgeUses(tris, np);
@@ -128,7 +132,7 @@ bool findEdgeNeighbours(const Triangles& tris, int np, std::vector<int>& across,
     }
     i = j;
   }
-  if (rep.nonManifoldEdges > 0)
+  if (rep.nonManifoldEdges > 0 && policy == Mesh::NonManifold::Refuse)
   {
     std::ostringstream s;
     s << rep.nonManifoldEdges << " non-manifold edge(s) (more than two faces share an edge), e.g. the edge"
@@ -200,38 +204,53 @@ void orientComponents(Triangles& tris, const std::vector<int>& across, Mesh::Bui
   }
 }
 
-// A seam edge is one whose two (now oriented) faces traverse it in the same direction. The edge
-// neighbours are found anew for the oriented faces.
-std::vector<uint8_t> findSeams(const Triangles& tris, int np, std::vector<int>& across, Mesh::BuildReport& rep)
+// The cuts, per (face, corner edge): 1 on a seam, an edge whose two (now oriented) faces traverse it
+// in the same direction; 2 on a non-manifold edge. The edge neighbours are found anew for the
+// oriented faces. nonManifoldUses: the uses of each non-manifold edge, consecutive, each group
+// ended by Invalid.
+std::vector<uint8_t> findCuts(const Triangles& tris, int np, std::vector<int>& across,
+  std::vector<int>& nonManifoldUses, Mesh::BuildReport& rep)
 {
   const int nf = static_cast<int>(tris.size());
-  std::vector<uint8_t> seamEdge(3 * nf, 0);
+  std::vector<uint8_t> cut(3 * nf, 0);
+  const std::vector<EdgeUse> uses = sortedEdgeUses(tris, np);
+  std::fill(across.begin(), across.end(), Invalid);
+  for (size_t i = 0; i < uses.size();)
   {
-    const std::vector<EdgeUse> uses = sortedEdgeUses(tris, np);
-    std::fill(across.begin(), across.end(), Invalid);
-    for (size_t i = 0; i + 1 < uses.size(); ++i)
+    size_t j = i;
+    while (j < uses.size() && uses[j].A == uses[i].A && uses[j].B == uses[i].B)
+      ++j;
+    if (j - i == 2)
     {
-      if (uses[i].A == uses[i + 1].A && uses[i].B == uses[i + 1].B)
+      int f = uses[i].Face, k = uses[i].Corner, g = uses[i + 1].Face, m = uses[i + 1].Corner;
+      across[3 * f + k] = 3 * g + m;
+      across[3 * g + m] = 3 * f + k;
+      if (tris[f][k] == tris[g][m]) // same direction: orientation conflict
       {
-        int f = uses[i].Face, k = uses[i].Corner, g = uses[i + 1].Face, m = uses[i + 1].Corner;
-        across[3 * f + k] = 3 * g + m;
-        across[3 * g + m] = 3 * f + k;
-        if (tris[f][k] == tris[g][m]) // same direction: orientation conflict
-        {
-          seamEdge[3 * f + k] = seamEdge[3 * g + m] = 1;
-          ++rep.seamEdges;
-        }
-        ++i;
+        cut[3 * f + k] = cut[3 * g + m] = 1;
+        ++rep.seamEdges;
       }
     }
+    else if (j - i > 2)
+    {
+      for (size_t u = i; u < j; ++u)
+      {
+        cut[3 * uses[u].Face + uses[u].Corner] = 2;
+        nonManifoldUses.push_back(3 * uses[u].Face + uses[u].Corner);
+      }
+      nonManifoldUses.push_back(Invalid);
+    }
+    i = j;
   }
-  return seamEdge;
+  return cut;
 }
 
 // 4. Vertex fans: corners joined across manifold, non-seam edges form one vertex copy. Joining
-//    across seams too tells pinched (non-manifold) vertices apart from cut ones.
+//    across seams and non-manifold edges too tells pinched (non-manifold) vertices apart from cut
+//    ones.
 bool findVertexCopies(const Triangles& tris, int np, const std::vector<int>& across,
-  const std::vector<uint8_t>& seamEdge, UnionFind& copies, Mesh::BuildReport& rep)
+  const std::vector<uint8_t>& cut, const std::vector<int>& nonManifoldUses, Mesh::NonManifold policy,
+  UnionFind& copies, Mesh::BuildReport& rep)
 {
   const int nf = static_cast<int>(tris.size());
   UnionFind fans(3 * nf);
@@ -250,12 +269,29 @@ bool findVertexCopies(const Triangles& tris, int np, const std::vector<int>& acr
       int fa = k, fb = (k + 1) % 3;
       fans.unite(3 * f + fa, 3 * g + ga);
       fans.unite(3 * f + fb, 3 * g + gb);
-      if (!seamEdge[3 * f + k])
+      if (!cut[3 * f + k])
       {
         copies.unite(3 * f + fa, 3 * g + ga);
         copies.unite(3 * f + fb, 3 * g + gb);
       }
     }
+  }
+  // the faces of a non-manifold edge meet at both of its points
+  for (size_t i = 0; i < nonManifoldUses.size();)
+  {
+    const int first = nonManifoldUses[i];
+    const int a = tris[first / 3][first % 3];
+    auto cornerOf = [&](int use, int point) {
+      const int f = use / 3, k = use % 3;
+      return 3 * f + (tris[f][k] == point ? k : (k + 1) % 3);
+    };
+    const int b = tris[first / 3][(first % 3 + 1) % 3];
+    for (++i; nonManifoldUses[i] != Invalid; ++i)
+    {
+      fans.unite(cornerOf(first, a), cornerOf(nonManifoldUses[i], a));
+      fans.unite(cornerOf(first, b), cornerOf(nonManifoldUses[i], b));
+    }
+    ++i;
   }
   // count fans per input vertex
   {
@@ -276,7 +312,7 @@ bool findVertexCopies(const Triangles& tris, int np, const std::vector<int>& acr
       }
     }
   }
-  if (rep.nonManifoldVertices > 0)
+  if (rep.nonManifoldVertices > 0 && policy == Mesh::NonManifold::Refuse)
   {
     std::ostringstream s;
     s << rep.nonManifoldVertices << " non-manifold vertex/vertices (faces around a point form more than"
@@ -290,7 +326,7 @@ bool findVertexCopies(const Triangles& tris, int np, const std::vector<int>& acr
 } // namespace
 
 Mesh::BuildReport Mesh::fromTriangles(
-  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& trisIn)
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& trisIn, NonManifold nonManifold)
 {
   *this = Mesh();
   BuildReport rep;
@@ -306,14 +342,15 @@ Mesh::BuildReport Mesh::fromTriangles(
   Triangles tris = trisIn;
   rep.degenerateFaces = dropRepeatedVertexFaces(tris);
   std::vector<int> across;
-  if (!findEdgeNeighbours(tris, np, across, rep))
+  if (!findEdgeNeighbours(tris, np, across, nonManifold, rep))
     return rep;
   orientComponents(tris, across, rep);
-  const std::vector<uint8_t> seamEdge = findSeams(tris, np, across, rep);
+  std::vector<int> nonManifoldUses;
+  const std::vector<uint8_t> cut = findCuts(tris, np, across, nonManifoldUses, rep);
   UnionFind copies(3 * static_cast<int>(tris.size()));
-  if (!findVertexCopies(tris, np, across, seamEdge, copies, rep))
+  if (!findVertexCopies(tris, np, across, cut, nonManifoldUses, nonManifold, copies, rep))
     return rep;
-  const std::vector<int> cornerVertex = buildVertices(points, tris, copies, seamEdge);
+  const std::vector<int> cornerVertex = buildVertices(points, tris, copies, cut);
   if (!buildHalfedges(tris, cornerVertex, rep))
     return rep;
   linkBoundaries();
@@ -324,7 +361,7 @@ Mesh::BuildReport Mesh::fromTriangles(
 //    vertex of each corner (3 f + k).
 template <class Copies>
 std::vector<int> Mesh::buildVertices(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& tris, Copies& copies, const std::vector<uint8_t>& seamEdge)
+  const std::vector<std::array<int, 3>>& tris, Copies& copies, const std::vector<uint8_t>& cut)
 {
   const int nf = static_cast<int>(tris.size()), np = static_cast<int>(points.size());
   std::vector<std::pair<int, int>> vc;
@@ -359,19 +396,24 @@ std::vector<int> Mesh::buildVertices(const std::vector<Vec3>& points,
   {
     newVertex(points[p.first], p.first);
   }
-  // copies of one input vertex are consecutive in vc: link each run into a ring
+  // copies of one input vertex are consecutive in vc: link each run into a ring. Copies are locked
+  // (a pinched point's fans have no cut edge that would lock them)
   for (size_t i = 0; i < vc.size();)
   {
     size_t j = i + 1;
     while (j < vc.size() && vc[j].first == vc[i].first)
       ++j;
     for (size_t k = i; k < j; ++k)
+    {
       VCopy[k] = static_cast<int>(k + 1 < j ? k + 1 : i);
+      if (j - i > 1)
+        VLocked[k] = 1;
+    }
     i = j;
   }
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
-      if (seamEdge[3 * f + k])
+      if (cut[3 * f + k])
       {
         VLocked[cornerVertex[3 * f + k]] = 1;
         VLocked[cornerVertex[3 * f + (k + 1) % 3]] = 1;

@@ -158,6 +158,13 @@ struct Options
   double simplificationAngleGuard = 10.0;
   /// Try edge flips in phase 3 and after splits. Default true.
   bool allowFlips = true;
+  /// Refuse non-manifold input (edges of more than two faces, points whose faces form several
+  /// fans) instead of remeshing it. By default (false) the surface is cut there into manifold
+  /// sheets: the cut edges and the points on them stay where they are (locked, like a seam), the
+  /// sheets are remeshed around them and glued back, so the output has exactly the input's
+  /// non-manifold edges and points, and a warning gives their numbers. Faces with all three
+  /// corners on cuts cannot change and may stay below minAngle (Stats::facesBelowMinAngle counts them).
+  bool refuseNonManifold = false;
   /// Run the coarsening after the angle pass (phase 4): collapses, shortest edge first, wherever
   /// every angle of the new patch stays above max(minAngle, simplificationAngleGuard) within the
   /// bound. With finalRelocation, a relocation pass follows and the coarsening runs a second time
@@ -214,6 +221,7 @@ struct Stats
   bool keptStart = false;
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
+  int nonManifoldEdges = 0, nonManifoldVertices = 0; ///< of the input, cut and glued back (refuseNonManifold off)
   double seconds = 0;
 };
 

@@ -87,7 +87,8 @@ bool Remesher::setUp()
   Mesh::BuildReport rep;
   Lanes->run(3, [&](int j, int) {
     if (j == 0)
-      rep = Remesh.fromTriangles(InputPoints, InputTris);
+      rep = Remesh.fromTriangles(InputPoints, InputTris,
+        Opt.refuseNonManifold ? Mesh::NonManifold::Refuse : Mesh::NonManifold::Cut);
     else if (j == 1)
       Query.prepare();
     else
@@ -113,6 +114,17 @@ bool Remesher::setUp()
     Statistics.inputVertices = static_cast<int>(std::unique(orig.begin(), orig.end()) - orig.begin());
   }
   Statistics.seamEdges = rep.seamEdges;
+  Statistics.nonManifoldEdges = rep.nonManifoldEdges;
+  Statistics.nonManifoldVertices = rep.nonManifoldVertices;
+  if (rep.nonManifoldEdges > 0 || rep.nonManifoldVertices > 0)
+  {
+    std::ostringstream w;
+    w << "the surface is not manifold: " << rep.nonManifoldEdges
+      << " edge(s) with more than two faces and " << rep.nonManifoldVertices
+      << " pinched point(s); it was cut there, the cuts are kept fixed and glued back in the output"
+         " (refuseNonManifold refuses such input)";
+    Res.warnings.push_back(w.str());
+  }
   Statistics.reorientedFaces = rep.reorientedFaces;
   {
     bool copies = false;

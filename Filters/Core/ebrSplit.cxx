@@ -40,6 +40,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
   const int e = Mesh::edge(h);
   if (Remesh.isBoundaryEdge(e) && Remesh.isLocked(Remesh.from(h)) && Remesh.isLocked(Remesh.to(h)))
     return false; // a seam edge: its copy on the other side would not follow
+  if (Remesh.isGluedEdge(e))
+    return false; // a non-manifold edge: its other sheets would not follow
   if (Remesh.numVertices() >= MaxV)
   {
     Statistics.hitVertexCap = true;

@@ -131,6 +131,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RefuseNonManifoldInput"
+                         label="Refuse Non-Manifold Input"
+                         command="SetRefuseNonManifoldInput"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Refuse non-manifold input (edges of more than two triangles, points whose triangles form
+          more than one fan) with an error. Off (the default): the surface is cut there into
+          manifold sheets, the cuts stay fixed, and the output is glued back with exactly the input's
+          non-manifold edges and points.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="PassInputArrays"
                          label="Pass Input Arrays"
                          command="SetPassInputArrays"

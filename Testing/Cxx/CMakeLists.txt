@@ -53,3 +53,10 @@ target_compile_definitions(TestFileCheck PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data
 target_link_libraries(TestFileCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
 add_test(NAME cli.filecheck COMMAND TestFileCheck WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.filecheck PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# ---- non-manifold input, cut and glued back (generated cases, checked independently) ---------------
+add_executable(TestNonManifold TestNonManifold.cxx)
+target_link_libraries(TestNonManifold PRIVATE ErrorBoundedRemesh::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOXML VTK::IOPLY)
+add_test(NAME robust.nonmanifold COMMAND TestNonManifold)
+set_tests_properties(robust.nonmanifold PROPERTIES LABELS "robust" TIMEOUT 600)

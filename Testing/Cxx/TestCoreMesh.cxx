@@ -77,6 +77,58 @@ TEST_CASE(RejectsNonManifoldInput)
   CHECK(rep.message.find("non-manifold vertex") != std::string::npos);
 }
 
+TEST_CASE(CutsNonManifoldInputIntoSheets)
+{
+  // a fin on a 4 x 2 grid: the fin's face stands on the grid's middle edge (1, 1)-(2, 1), points 6-7
+  Soup g = grid(4, 2);
+  g.P.push_back(Vec3(1.5, 1, 1));
+  const int apex = static_cast<int>(g.P.size()) - 1;
+  g.T.push_back({ 6, 7, apex });
+  Mesh m;
+  auto rep = m.fromTriangles(g.P, g.T, Mesh::NonManifold::Cut);
+  CHECK(rep.ok);
+  CHECK(rep.nonManifoldEdges == 1 && rep.nonManifoldVertices == 0);
+  CHECK(m.validate().empty());
+  CHECK(m.numFaces() == static_cast<int>(g.T.size()));
+  // the sheet keeps the edge as an interior one, the fin has its own copies of its ends
+  int copies6 = 0, copies7 = 0, gluedEdges = 0;
+  for (int v = 0; v < m.vertexCapacity(); ++v)
+  {
+    copies6 += m.originalVertex(v) == 6;
+    copies7 += m.originalVertex(v) == 7;
+    if (m.originalVertex(v) == 6 || m.originalVertex(v) == 7)
+      CHECK(m.isLocked(v));
+    else
+      CHECK(!m.isLocked(v));
+  }
+  CHECK(copies6 == 2 && copies7 == 2);
+  for (int e = 0; e < m.edgeCapacity(); ++e)
+    if (m.isGluedEdge(e))
+    {
+      ++gluedEdges;
+      CHECK(!m.isFlipOk(e)); // the sheet's interior copy of the edge stays
+    }
+  CHECK(gluedEdges == 2); // the sheet's and the fin's copies of the edge (6, 7)
+  // locked copies are never removed by a collapse
+  for (int h = 0; h < m.halfedgeCapacity(); ++h)
+    if (m.isLocked(m.from(h)))
+      CHECK(!m.isCollapseOk(h));
+  // a bow tie: two fans at one point, two locked copies
+  Soup bow = { { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(-1, 0, 0), Vec3(-1, -1, 0) },
+    { { 0, 1, 2 }, { 0, 3, 4 } } };
+  rep = m.fromTriangles(bow.P, bow.T, Mesh::NonManifold::Cut);
+  CHECK(rep.ok && rep.nonManifoldVertices == 1 && rep.nonManifoldEdges == 0);
+  CHECK(m.validate().empty() && m.numVertices() == 6);
+  for (int v = 0; v < m.vertexCapacity(); ++v)
+    CHECK(m.isLocked(v) == (m.originalVertex(v) == 0));
+  // the edge ends of a non-manifold edge are not pinched points: a book of three pages
+  Soup book = { { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0), Vec3(0.5, 0, 1) },
+    { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } } };
+  rep = m.fromTriangles(book.P, book.T, Mesh::NonManifold::Cut);
+  CHECK(rep.ok && rep.nonManifoldEdges == 1 && rep.nonManifoldVertices == 0);
+  CHECK(m.validate().empty());
+}
+
 TEST_CASE(RejectsTrianglesWithoutTheirPoints)
 {
   Mesh m;

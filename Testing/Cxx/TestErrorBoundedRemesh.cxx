@@ -156,11 +156,23 @@ int badinput(const std::string&)
       polys->InsertNextCell(3, c);
     pd->SetPoints(pts);
     pd->SetPolys(polys);
+    // refused on request
     Log log;
-    auto f = runLogged(pd, log);
+    auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
+    log.watch(f);
+    f->RefuseNonManifoldInputOn();
+    f->SetInputData(pd);
+    f->Update();
     CHECK(log.mentions(log.Errors, "non-manifold edge"));
     CHECK(log.mentions(log.Errors, "points 0 and 1"));
     CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+    // remeshed by default: the edge stays, with its three faces (TestNonManifold has larger cases)
+    Log log2;
+    auto g = runLogged(pd, log2);
+    CHECK(log2.Errors.empty());
+    CHECK(log2.mentions(log2.Warnings, "1 edge(s) with more than two faces"));
+    CHECK(topologyOf(g->GetOutput()).NonManifoldEdges == 1);
+    CHECK(field(g->GetOutput(), "NonManifoldEdges") == 1);
   }
   // NaN coordinates
   {

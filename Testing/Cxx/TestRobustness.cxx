@@ -527,15 +527,35 @@ TEST_CASE(BadInputDuplicateTrianglesAreDropped)
   CHECK(log2.Errors.empty() && g->GetOutput()->GetNumberOfPolys() == 1);
 }
 
-TEST_CASE(BadInputNonManifoldVertexIsRejected)
+TEST_CASE(BadInputNonManifoldVertex)
 {
-  // two tetrahedra sharing point 0 (the non-manifold edge is tested by TestErrorBoundedRemesh)
+  // two tetrahedra sharing point 0 (the non-manifold edge is tested by TestErrorBoundedRemesh,
+  // larger cases by TestNonManifold)
   const std::vector<std::array<double, 3>> p = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
     { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, -1 } };
   const std::vector<std::vector<vtkIdType>> t = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 },
     { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 }, { 4, 6, 5 } };
+  const auto refuse = [](vtkErrorBoundedRemesh* r) { r->RefuseNonManifoldInputOn(); };
+  // remeshed by default: the pinch stays where it was
+  {
+    Log log0;
+    auto f0 = run(makePolyData(p, t), log0);
+    CHECK_MSG(log0.Errors.empty(), all(log0.Errors));
+    CHECK(log0.mentions(log0.Warnings, "1 pinched point"));
+    vtkPolyData* out = f0->GetOutput();
+    CHECK(nonManifoldVertices(out) == 1 && topologyOf(out).NonManifoldEdges == 0);
+    bool origin = false;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      origin = origin || (x[0] == 0 && x[1] == 0 && x[2] == 0);
+    }
+    CHECK(origin);
+    CHECK(field(out, "NonManifoldPoints") == 1);
+  }
   Log log;
-  auto f = run(makePolyData(p, t), log);
+  auto f = run(makePolyData(p, t), log, refuse);
   CHECK(log.mentions(log.Errors, "1 non-manifold vertex"));
   CHECK(log.mentions(log.Errors, "point 0"));
   CHECK(f->GetOutput()->GetNumberOfCells() == 0);
@@ -548,11 +568,14 @@ TEST_CASE(BadInputNonManifoldVertexIsRejected)
     for (auto& v : u[i])
       v = v == 0 ? 7 : v;
   Log log2;
-  run(makePolyData(q, u), log2);
+  run(makePolyData(q, u), log2, refuse);
   CHECK(log2.mentions(log2.Errors, "non-manifold vertex"));
   CHECK(log2.mentions(log2.Errors, "WeldDuplicatePoints off"));
   Log log3;
-  auto g = run(makePolyData(q, u), log3, [](vtkErrorBoundedRemesh* r) { r->WeldDuplicatePointsOff(); });
+  auto g = run(makePolyData(q, u), log3, [](vtkErrorBoundedRemesh* r) {
+    r->WeldDuplicatePointsOff();
+    r->RefuseNonManifoldInputOn();
+  });
   CHECK_MSG(log3.Errors.empty(), all(log3.Errors));
   CHECK(topologyOf(g->GetOutput()).Components == 2);
 }

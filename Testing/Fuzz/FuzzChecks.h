@@ -24,6 +24,8 @@ struct Topology
 {
   bool manifold = true;
   std::string why;  // first reason it is not
+  std::vector<std::pair<int, int>> nonManifoldEdges; // (point ids, sorted) with more than two faces
+  std::vector<int> nonManifoldVertices;              // points whose faces form several fans
   int vertices = 0; // referenced
   int edges = 0, faces = 0, boundaryEdges = 0, boundaryLoops = 0, components = 0;
   bool orientable = true;
@@ -68,11 +70,13 @@ inline Topology analyze(const Tris& T)
   t.edges = static_cast<int>(edgeFaces.size());
   for (const auto& e : edgeFaces)
   {
-    if (e.second.size() > 2 && t.manifold)
+    if (e.second.size() > 2)
     {
+      if (t.manifold)
+        t.why = "edge " + std::to_string(e.first.first) + "-" + std::to_string(e.first.second) + " has " +
+          std::to_string(e.second.size()) + " faces";
       t.manifold = false;
-      t.why = "edge " + std::to_string(e.first.first) + "-" + std::to_string(e.first.second) + " has " +
-        std::to_string(e.second.size()) + " faces";
+      t.nonManifoldEdges.push_back(e.first);
     }
     if (e.second.size() == 1)
       ++t.boundaryEdges;
@@ -103,19 +107,20 @@ inline Topology analyze(const Tris& T)
     int pieces = 0;
     for (size_t i = 0; i < fs.size(); ++i)
       pieces += uf.find(static_cast<int>(i)) == static_cast<int>(i);
-    if (pieces > 1 && t.manifold)
+    if (pieces > 1)
     {
+      if (t.manifold)
+        t.why = "vertex " + std::to_string(v) + " has " + std::to_string(pieces) + " fans";
       t.manifold = false;
-      t.why = "vertex " + std::to_string(v) + " has " + std::to_string(pieces) + " fans";
+      t.nonManifoldVertices.push_back(v);
     }
   }
-  if (!t.manifold)
-    return t;
-  // components (faces joined across edges) and orientability (breadth-first orientation propagation)
+  // components (faces joined across edges, non-manifold ones too) and orientability (breadth-first
+  // orientation propagation across manifold edges; meaningful for a manifold)
   UnionFind comp(t.faces);
   for (const auto& e : edgeFaces)
-    if (e.second.size() == 2)
-      comp.unite(e.second[0], e.second[1]);
+    for (size_t i = 1; i < e.second.size(); ++i)
+      comp.unite(e.second[0], e.second[i]);
   for (int f = 0; f < t.faces; ++f)
     t.components += comp.find(f) == f;
   std::vector<int> sign(t.faces, 0); // +1 keep, -1 reversed, 0 unvisited
@@ -155,7 +160,8 @@ inline Topology analyze(const Tris& T)
       }
     }
   }
-  // boundary loops: with manifold vertices every boundary vertex has two boundary edges
+  // boundary loops: with manifold vertices every boundary vertex has two boundary edges (otherwise
+  // these are the connected pieces of the boundary)
   UnionFind bl(static_cast<int>(verts.empty() ? 0 : *verts.rbegin() + 1));
   std::set<int> bverts;
   for (const auto& e : edgeFaces)

@@ -6,7 +6,9 @@
 //  - indices in range and distinct per face, every output point used, coordinates finite, and no
 //    degenerate face (angle below 1e-11 degrees) unless the input had one (below 1e-6);
 //  - a 2-manifold (own edge and fan counting, and Mesh::fromTriangles + validate()) with the input's
-//    Euler characteristic, boundary loops, components and orientability;
+//    Euler characteristic, boundary loops, components and orientability; from a non-manifold input
+//    (remeshed: Options::refuseNonManifold stays off), the input's non-manifold edges and points at
+//    the same coordinates, its Euler characteristic, boundary pieces and components;
 //  - the reported minimum angle (overall and per face) equals the one recomputed here, all angles are
 //    >= theta - 1e-9 when the target is reported reached, and facesBelowMinAngle counts them;
 //  - the reported error (overall and per face) is <= delta, and a sampled two-sided distance between
@@ -149,18 +151,46 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
       "output point %d is not finite", v);
   }
 
-  // 2. topology: a 2-manifold like the input
+  // 2. topology: a 2-manifold like the input; or, glued, the input's non-manifold edges and points at
+  //    their places (the points of a cut do not move) and its Euler characteristic
   const Topology out = analyze(T);
-  FUZZ_CHECK(out.manifold, "the output is not 2-manifold: %s", out.why.c_str());
+  if (inTopo.manifold)
+    FUZZ_CHECK(out.manifold, "the output is not 2-manifold: %s", out.why.c_str());
+  else
+  {
+    auto at = [](const std::vector<Vec3>& Q, int v) { return std::array<double, 3>{ Q[v][0], Q[v][1], Q[v][2] }; };
+    auto edgeSet = [&](const std::vector<Vec3>& Q, const Topology& t) {
+      std::set<std::pair<std::array<double, 3>, std::array<double, 3>>> e;
+      for (const auto& ab : t.nonManifoldEdges)
+        e.insert(std::minmax(at(Q, ab.first), at(Q, ab.second)));
+      return e;
+    };
+    auto pointSet = [&](const std::vector<Vec3>& Q, const Topology& t) {
+      std::set<std::array<double, 3>> e;
+      for (int v : t.nonManifoldVertices)
+        e.insert(at(Q, v));
+      return e;
+    };
+    FUZZ_CHECK(out.nonManifoldEdges.size() == inTopo.nonManifoldEdges.size() &&
+        edgeSet(P, out) == edgeSet(c.P, inTopo),
+      "non-manifold edges %zu -> %zu, or not the input's", inTopo.nonManifoldEdges.size(),
+      out.nonManifoldEdges.size());
+    FUZZ_CHECK(out.nonManifoldVertices.size() == inTopo.nonManifoldVertices.size() &&
+        pointSet(P, out) == pointSet(c.P, inTopo),
+      "non-manifold points %zu -> %zu, or not the input's", inTopo.nonManifoldVertices.size(),
+      out.nonManifoldVertices.size());
+  }
   FUZZ_CHECK(out.euler() == inTopo.euler(), "Euler characteristic %d -> %d", inTopo.euler(), out.euler());
   FUZZ_CHECK(out.boundaryLoops == inTopo.boundaryLoops, "boundary loops %d -> %d", inTopo.boundaryLoops,
     out.boundaryLoops);
   FUZZ_CHECK(out.components == inTopo.components, "components %d -> %d", inTopo.components, out.components);
-  FUZZ_CHECK(out.orientable == inTopo.orientable, "orientable %d -> %d", int(inTopo.orientable),
-    int(out.orientable));
+  if (inTopo.manifold)
+    FUZZ_CHECK(out.orientable == inTopo.orientable, "orientable %d -> %d", int(inTopo.orientable),
+      int(out.orientable));
   {
     ebr::Mesh m;
-    const auto rep = m.fromTriangles(P, T);
+    const auto rep =
+      m.fromTriangles(P, T, inTopo.manifold ? ebr::Mesh::NonManifold::Refuse : ebr::Mesh::NonManifold::Cut);
     FUZZ_CHECK(rep.ok, "Mesh::fromTriangles refuses the output: %s", rep.message.c_str());
     const std::string v = m.validate();
     FUZZ_CHECK(v.empty(), "Mesh::validate on the output: %s", v.c_str());
@@ -335,7 +365,7 @@ void runCase(const Case& c)
     expect = Refuse, reason = "invalid options";
   else if (repeated)
     expect = Refuse, reason = "a face repeats a vertex";
-  else if (!topo.manifold)
+  else if (!topo.manifold && opt.refuseNonManifold)
     expect = Refuse, reason = "non-manifold input";
   else
     expect = Remesh;
@@ -361,8 +391,8 @@ void runCase(const Case& c)
         "an empty input gave ok=%d, %zu triangles: %s", int(r.ok), r.triangles.size(), r.message.c_str());
       return;
     case Remesh:
-      FUZZ_CHECK(r.ok, "refused a valid input (%d vertices, %d faces, manifold): %s", topo.vertices, topo.faces,
-        r.message.c_str());
+      FUZZ_CHECK(r.ok, "refused a valid input (%d vertices, %d faces, %smanifold): %s", topo.vertices, topo.faces,
+        topo.manifold ? "" : "non-", r.message.c_str());
       break;
   }
   checkOutput(c, tris, topo, r, delta, abortRequested);
