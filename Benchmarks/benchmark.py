@@ -3,11 +3,13 @@
 angle, measured error, time, peak memory).
 
   Benchmarks/benchmark.py --ebremesh build/bin/ebremesh [--meshes DIR] [--meshmetrics PATH]
-                          [--set quick|issue] [--out DIR] [--threads N]
+                          [--set quick|issue|shared] [--out DIR] [--threads N]
 
 Times are wall-clock seconds of the whole ebremesh process (read, remesh, write); peak memory is the
 process's maximum resident set size (os.wait4); the threads the runs used are printed after the table. "error" is the filter's own certified two-sided bound;
 with --meshmetrics (the independent CGAL-based checker) its certified upper bound and verdict are added.
+Sets: quick (elephant, bunny), issue (the benchmark table: twelve meshes at 30, 35 and 40 degrees,
+homer at 0.15%), shared (every .ply of --meshes at 30, 35 and 40 degrees).
 Not part of the test suite: timings belong in a table, not in assertions.
 """
 import argparse
@@ -25,7 +27,14 @@ SETS = {
         "m13_mask.ply", "m14_eight.ply", "m16_fertility.ply", "m17_torus_knot.ply", "m28_homer.ply",
         "m31_spot.ply", "m01_bunny.ply", "m03_armadillo.ply")]
     + [("m28_homer.ply", 35, 0.15), ("m28_homer.ply", 40, 0.15)],
+    # every mesh of ../shared/meshes (filled in from the directory) at 30, 35 and 40 degrees
+    "shared": [],
 }
+
+
+def shared_set(meshes_dir):
+    files = sorted(f for f in os.listdir(meshes_dir) if f.endswith(".ply"))
+    return [(m, t, 0.2) for t in (30, 35, 40) for m in files]
 
 
 def run_measured(cmd, timeout):
@@ -95,7 +104,8 @@ def main():
     sys.stdout.flush()
     only = set(filter(None, args.only.split(",")))
     threads_used = set()
-    for mesh, theta, delta in SETS[args.set]:
+    cases = shared_set(args.meshes) if args.set == "shared" else SETS[args.set]
+    for mesh, theta, delta in cases:
         if only and mesh not in only:
             continue
         src = os.path.join(args.meshes, mesh)
@@ -128,9 +138,11 @@ def main():
                 topo = []
                 for k in ("input", "output"):
                     mm, tt = m[k]["mesh"], m[k]["topology"]
+                    # (a non-manifold input must keep exactly its non-manifold edges and points)
                     topo.append((mm["connected_components"], mm["boundary_loops"], mm["euler_characteristic"],
-                                 mm["orientable_without_duplication"], tt["is_2_manifold"]))
-                kept = "yes" if topo[0][:4] == topo[1][:4] and topo[1][4] else f"NO {topo[0]} -> {topo[1]}"
+                                 mm["orientable_without_duplication"],
+                                 tt["non_manifold_edges"], tt["non_manifold_vertices"]))
+                kept = "yes" if topo[0] == topo[1] else f"NO {topo[0]} -> {topo[1]}"
                 si = [m[k]["mesh"]["self_intersections"].get("intersecting_face_pairs", "?") for k in ("input", "output")]
                 row += (f"| {m['output']['angles']['min_deg']:.2f} | {100 * h['summary']['upper_rel']:.4f} | {h['delta_check']['verdict']} | {kept} "
                         f"| {si[0]}/{si[1]} ")

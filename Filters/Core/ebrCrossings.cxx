@@ -8,18 +8,101 @@ namespace ebr
 {
 namespace detail
 {
-bool Remesher::crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const
+namespace
 {
-  for (int f : p.OldFaces)
-    if (facesMet(f, g, eps, tol, proper))
-      return true;
-  return false;
+bool boxesMeet(const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2)
+{
+  return !((lo1.array() > hi2.array()).any() || (hi1.array() < lo2.array()).any());
+}
+} // namespace
+
+// The corners of a triangle, its box and the box of its edge opposite corner `moved` (-1: none),
+// both grown by the contact tolerance, and the margins of its tests.
+void Remesher::CrossScratch::Geometry::set(const Vec3 (&tp)[3], int moved)
+{
+  for (int k = 0; k < 3; ++k)
+    P[k] = tp[k];
+  const double scale = std::max(
+    { (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(), (tp[0] - tp[2]).squaredNorm() });
+  Eps = 1e-12 * scale * std::sqrt(scale);
+  Tol = contactTolerance(tp);
+  const Vec3 grow = Vec3::Constant(Tol);
+  Lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]) - grow;
+  Hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]) + grow;
+  RimLo = moved < 0 ? Lo : Vec3(tp[(moved + 1) % 3].cwiseMin(tp[(moved + 2) % 3]) - grow);
+  RimHi = moved < 0 ? Hi : Vec3(tp[(moved + 1) % 3].cwiseMax(tp[(moved + 2) % 3]) + grow);
 }
 
-// Geometry constraint, global part: no new triangle may cross a face of the rest of the remesh
-// (faces sharing an edge with it are left to the fold-over test), unless a face it replaces crossed
-// that face already.
-bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
+// The contacts of the faces p replaces: with the rest of the remesh (faces not stamped `own` in
+// x.Stamp), and among themselves, each pair once; faces sharing an edge are left out, as for the
+// new triangles. Its own stamps and keys: crossesOtherFaces() calls it in the middle of its loop.
+Contacts Remesher::contactsOfReplacedFaces(const Proposal& p, CrossScratch& x, int own) const
+{
+  Contacts c;
+  const int no = static_cast<int>(p.OldFaces.size());
+  x.Old.resize(no);
+  for (int i = 0; i < no; ++i)
+  {
+    const auto fv = Remesh.faceVertices(p.OldFaces[i]);
+    const Vec3 tp[3] = { Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]) };
+    x.Old[i].set(tp, -1);
+  }
+  if (static_cast<int>(x.OldTestStamp.size()) < Remesh.faceCapacity())
+    x.OldTestStamp.resize(Remesh.faceCapacity(), 0);
+  for (int i = 0; i < no; ++i)
+  {
+    const int f = p.OldFaces[i];
+    const auto fv = Remesh.faceVertices(f);
+    const auto& G = x.Old[i];
+    Grid.cellsOfBox(G.Lo, G.Hi, x.OldKeys);
+    ++x.OldTestStampNow;
+    for (uint64_t k : x.OldKeys)
+    {
+      const std::vector<int>* cell = Grid.cell(k);
+      if (!cell)
+        continue;
+      for (int g : *cell)
+      {
+        if (x.Stamp[g] == own || x.OldTestStamp[g] == x.OldTestStampNow || Remesh.isDeletedFace(g))
+          continue;
+        x.OldTestStamp[g] = x.OldTestStampNow;
+        const auto gv = Remesh.faceVertices(g);
+        const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
+        if (!boxesMeet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
+          continue;
+        const int shared = sharedCorners(gv, fv);
+        if (shared < 2 && trianglesMeet(G.P, up, G.Eps, G.Tol, shared))
+        {
+          ++c.Meets;
+          c.Crossings += trianglesCross(G.P, up, G.Eps) ? 1 : 0;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < no; ++i)
+    for (int j = i + 1; j < no; ++j)
+    {
+      const auto &G = x.Old[i], &H = x.Old[j];
+      if (!boxesMeet(G.Lo, G.Hi, H.Lo, H.Hi))
+        continue;
+      const int shared = sharedCorners(Remesh.faceVertices(p.OldFaces[i]), Remesh.faceVertices(p.OldFaces[j]));
+      if (shared < 2 && trianglesMeet(G.P, H.P, G.Eps, std::max(G.Tol, H.Tol), shared))
+      {
+        ++c.Meets;
+        c.Crossings += trianglesCross(G.P, H.P, G.Eps) ? 1 : 0;
+      }
+    }
+  return c;
+}
+
+// Geometry constraint, global part: the new triangles may not meet (cross, touch, overlap or come
+// closer than the contact tolerance) faces of the rest of the remesh or each other, beyond what the
+// faces they replace did: no more contacts, and no more proper crossings, than before. (Faces
+// sharing an edge are left to the fold-over test.) An input without contacts so gets a remesh
+// without; one with them keeps at most their number: an operator never adds one, so a split of a
+// face that crosses another into two that both cross it is refused, where a per-pair exemption let
+// crossings multiply around the input's own.
+bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x, Contacts extra, Contacts* change)
 {
   // (its own stamps, x: it runs as a task of certify(), beside others)
   if (static_cast<int>(x.Stamp.size()) < Remesh.faceCapacity())
@@ -27,29 +110,29 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
   const int own = ++x.StampNow;
   for (int f : p.OldFaces)
     x.Stamp[f] = own;
-  auto meet = [](const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2) {
-    return !((lo1.array() > hi2.array()).any() || (hi1.array() < lo2.array()).any());
-  };
   const int nt = static_cast<int>(p.Tris.size());
   x.Tri.resize(nt);
   for (int i = 0; i < nt; ++i)
   {
     const auto& t = p.Tris[i];
-    auto& G = x.Tri[i];
-    for (int k = 0; k < 3; ++k)
-      G.P[k] = pos(p, t.V[k]);
-    const Vec3* tp = G.P;
-    const double scale = std::max({ (tp[1] - tp[0]).squaredNorm(), (tp[2] - tp[1]).squaredNorm(),
-      (tp[0] - tp[2]).squaredNorm() });
-    G.Eps = 1e-12 * scale * std::sqrt(scale);
-    G.Tol = contactTolerance(tp);
-    const Vec3 grow = Vec3::Constant(G.Tol);
-    G.Lo = tp[0].cwiseMin(tp[1]).cwiseMin(tp[2]) - grow;
-    G.Hi = tp[0].cwiseMax(tp[1]).cwiseMax(tp[2]) + grow;
+    const Vec3 tp[3] = { pos(p, t.V[0]), pos(p, t.V[1]), pos(p, t.V[2]) };
     const int k = t.V[0] == p.Moved ? 0 : t.V[1] == p.Moved ? 1 : t.V[2] == p.Moved ? 2 : -1;
-    G.RimLo = k < 0 ? G.Lo : Vec3(tp[(k + 1) % 3].cwiseMin(tp[(k + 2) % 3]) - grow);
-    G.RimHi = k < 0 ? G.Hi : Vec3(tp[(k + 1) % 3].cwiseMax(tp[(k + 2) % 3]) + grow);
+    x.Tri[i].set(tp, k);
   }
+  // The contacts the new triangles make, against what the replaced faces had (counted at the
+  // first contact: nearly every operator makes none).
+  Contacts made, before;
+  bool counted = false;
+  auto tooMany = [&](bool crossing) {
+    ++made.Meets;
+    made.Crossings += crossing ? 1 : 0;
+    if (!counted)
+    {
+      before = contactsOfReplacedFaces(p, x, own);
+      counted = true;
+    }
+    return made.Meets > before.Meets + extra.Meets || made.Crossings > before.Crossings + extra.Crossings;
+  };
   for (int i = 0; i < nt; ++i)
   {
     const auto& t = p.Tris[i];
@@ -70,13 +153,12 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
         x.TestStamp[g] = x.TestStampNow; // a face in several cells is tested once
         auto gv = Remesh.faceVertices(g);
         const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
-        if (!meet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
+        if (!boxesMeet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
           continue; // boxes apart
         const int shared = sharedCorners(gv, t.V);
         if (shared >= 2)
           continue;
-        if (trianglesMeet(G.P, up, G.Eps, G.Tol, shared) &&
-          !crossedBefore(p, g, G.Eps, G.Tol, trianglesCross(G.P, up, G.Eps)))
+        if (trianglesMeet(G.P, up, G.Eps, G.Tol, shared) && tooMany(trianglesCross(G.P, up, G.Eps)))
           return true;
       }
     }
@@ -96,7 +178,7 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
     for (int j = i + 1; j < nt; ++j)
     {
       const auto& H = x.Tri[j];
-      const bool ij = meet(G.RimLo, G.RimHi, H.Lo, H.Hi), ji = meet(H.RimLo, H.RimHi, G.Lo, G.Hi);
+      const bool ij = boxesMeet(G.RimLo, G.RimHi, H.Lo, H.Hi), ji = boxesMeet(H.RimLo, H.RimHi, G.Lo, G.Hi);
       if (!ij && !ji)
         continue;
       const auto& u = p.Tris[j];
@@ -105,26 +187,79 @@ bool Remesher::crossesOtherFaces(const Proposal& p, CrossScratch& x)
         continue; // neighbours across an edge: the fold-over test's
       // (with the centre shared, trianglesMeet() tests the rims, what ij and ji pruned for)
       const double tol = std::max(G.Tol, H.Tol);
-      if (trianglesMeet(G.P, H.P, G.Eps, tol, shared) &&
-        !oldPairCrossed(p, i, j, G.Eps, tol, trianglesCross(G.P, H.P, G.Eps)))
+      if (trianglesMeet(G.P, H.P, G.Eps, tol, shared) && tooMany(trianglesCross(G.P, H.P, G.Eps)))
         return true;
     }
+  }
+  if (change)
+  {
+    // (without a contact made, `before` was not counted: the change is at most 0, and 0 keeps an
+    // upper bound)
+    change->Meets = made.Meets - before.Meets;
+    change->Crossings = made.Crossings - before.Crossings;
   }
   return false;
 }
 
-// True if the faces that new triangles i and j replace (the same ids: a collapse or a relocation
-// keeps each surviving face's id) crossed each other already (`proper`), or met: the intersection
-// is then the input's own (an input that intersects itself within one star), as crossedBefore()
-// allows for other faces.
-bool Remesher::oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const
+Contacts Remesher::countContacts()
 {
-  const int fi = p.Tris[i].Id, fj = p.Tris[j].Id;
-  auto replaced = [&](int f) {
-    return f >= 0 && f < Remesh.faceCapacity() && !Remesh.isDeletedFace(f) &&
-      std::find(p.OldFaces.begin(), p.OldFaces.end(), f) != p.OldFaces.end();
+  constexpr int FacesPerTask = 256;
+  const int nf = Remesh.faceCapacity(), nt = (nf + FacesPerTask - 1) / FacesPerTask;
+  struct alignas(64) Lane
+  {
+    std::vector<int> Stamp;
+    std::vector<uint64_t> Keys;
+    int Now = 0;
   };
-  return replaced(fi) && replaced(fj) && facesMet(fi, fj, eps, tol, proper);
+  std::vector<Lane> lanes(Lanes->lanes());
+  std::vector<Contacts> found(nt);
+  Lanes->run(nt, [&](int j, int lane) {
+    Lane& l = lanes[lane];
+    if (l.Stamp.empty())
+      l.Stamp.assign(nf, 0);
+    Contacts& c = found[j];
+    for (int f = j * FacesPerTask; f < std::min(nf, (j + 1) * FacesPerTask); ++f)
+    {
+      if (Remesh.isDeletedFace(f))
+        continue;
+      const auto fv = Remesh.faceVertices(f);
+      const Vec3 tp[3] = { Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]) };
+      CrossScratch::Geometry G;
+      G.set(tp, -1);
+      Grid.cellsOfBox(G.Lo, G.Hi, l.Keys);
+      ++l.Now;
+      for (uint64_t k : l.Keys)
+      {
+        const std::vector<int>* cell = Grid.cell(k);
+        if (!cell)
+          continue;
+        for (int g : *cell)
+        {
+          if (g <= f || l.Stamp[g] == l.Now || Remesh.isDeletedFace(g))
+            continue;
+          l.Stamp[g] = l.Now;
+          const auto gv = Remesh.faceVertices(g);
+          const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
+          if (!boxesMeet(up[0].cwiseMin(up[1]).cwiseMin(up[2]), up[0].cwiseMax(up[1]).cwiseMax(up[2]), G.Lo, G.Hi))
+            continue;
+          const int shared = sharedCorners(gv, fv);
+          if (shared < 2 && trianglesMeet(G.P, up, G.Eps, G.Tol, shared))
+          {
+            ++c.Meets;
+            c.Crossings += trianglesCross(G.P, up, G.Eps) ? 1 : 0;
+          }
+        }
+      }
+    }
+    return true;
+  });
+  Contacts total;
+  for (const Contacts& c : found)
+  {
+    total.Meets += c.Meets;
+    total.Crossings += c.Crossings;
+  }
+  return total;
 }
 
 } // namespace detail

@@ -345,18 +345,20 @@ private:
   // The remesh faces' boxes in a hash grid, for the no-crossing constraint (ebrCrossingGrid.h).
   CrossingGrid Grid;
   struct CrossScratch;
-  bool crossesOtherFaces(const Proposal& p, CrossScratch& x);
-  bool crossedBefore(const Proposal& p, int g, double eps, double tol, bool proper) const;
-  // Whether faces f and g of the remesh cross (`proper`: trianglesCross()) or meet
-  // (trianglesMeet()): the test of crossedBefore() and oldPairCrossed().
-  bool facesMet(int f, int g, double eps, double tol, bool proper) const
-  {
-    auto fv = Remesh.faceVertices(f), gv = Remesh.faceVertices(g);
-    const Vec3 tp[3] = { Remesh.position(fv[0]), Remesh.position(fv[1]), Remesh.position(fv[2]) };
-    const Vec3 up[3] = { Remesh.position(gv[0]), Remesh.position(gv[1]), Remesh.position(gv[2]) };
-    return proper ? trianglesCross(tp, up, eps) : trianglesMeet(tp, up, eps, tol, sharedCorners(fv, gv));
-  }
-  bool oldPairCrossed(const Proposal& p, int i, int j, double eps, double tol, bool proper) const;
+  // True if p's new triangles have more contacts, or more crossings, with the rest of the remesh
+  // and each other than the faces they replace, plus `extra`; `change` (if given) gets the
+  // difference where p passes.
+  bool crossesOtherFaces(const Proposal& p, CrossScratch& x, Contacts extra = Contacts(), Contacts* change = nullptr);
+  // All contacts of the remesh, each pair once (faces sharing an edge left out), on every lane.
+  Contacts countContacts();
+  // The input's contacts (setUp()), and an upper bound of the remesh's (counted at the start of
+  // the angle pass, raised by the splits that add some): the splits may add contacts while the
+  // remesh has fewer than the input, every other operator none (crossesOtherFaces()).
+  Contacts InputContacts, RemeshContacts;
+  Contacts contactsOfReplacedFaces(const Proposal& p, CrossScratch& x, int own) const;
+  // Would splitting edge e at mid give its faces' halves more contacts than the faces had?
+  bool splitAddsContacts(int e, const Vec3& mid, Contacts& added);
+  Proposal SplitProposal; // (its scratch)
   // How many corners of two faces are one vertex, or copies of one on a seam (trianglesMeet()'s
   // sharedIds): corners that only coincide in position are not shared, they touch.
   template <class A, class B>
@@ -365,8 +367,8 @@ private:
     int n = 0;
     for (int u : a)
       for (int w : b)
-        n += Remesh.sameSurfaceVertex(u, w) ? 1 : 0;
-    return n;
+        n += u == w || (u >= 0 && w >= 0 && Remesh.sameSurfaceVertex(u, w)) ? 1 : 0;
+    return n; // (a vertex not made yet, a split's, has a negative id: shared with itself only)
   }
   // crossesOtherFaces()'s own scratch (it runs as a task of certify(), on any thread; on a cache
   // line of its own, as the other tasks' scratch)
@@ -381,8 +383,14 @@ private:
     {
       Vec3 P[3], Lo, Hi, RimLo, RimHi; // (the boxes grown by Tol)
       double Eps, Tol;                 // trianglesCross()'s margin, contactTolerance()
+      void set(const Vec3 (&tp)[3], int moved);
     };
     std::vector<Geometry> Tri;
+    // contactsOfReplacedFaces()'s: the replaced faces, its keys and stamps
+    std::vector<Geometry> Old;
+    std::vector<uint64_t> OldKeys;
+    std::vector<int> OldTestStamp;
+    int OldTestStampNow = 0;
   };
 
   // What deciding an operator writes (certify(), its tasks' shared inputs, the proposal helpers),

@@ -75,6 +75,13 @@ struct Proposal
   }
 };
 
+/// Contacts of faces (trianglesMeet(): crossing, touching, overlapping or closer than the contact
+/// tolerance) and, among them, proper crossings (trianglesCross()).
+struct Contacts
+{
+  int Meets = 0, Crossings = 0;
+};
+
 struct InputDistance
 {
   double D = 0; // distance to the input (exact, from the query)

@@ -63,6 +63,13 @@
  * witnesses only near the faces it replaces: farther than the face's old bound from them, the old
  * witnesses still hold. Rejection is always safe, so the bound never depends on sampling.
  *
+ * No new crossings (ebrCrossings.cxx). Two faces are in contact where they cross, touch, overlap or
+ * come closer than 1e-9 of the longest edge (faces sharing an edge are the fold-over test's). An
+ * operator may not give its new triangles more contacts, nor more proper crossings, than the faces
+ * they replace had; a split (whose halves lie in their faces, so only multiply the contacts these
+ * had) only while the remesh has fewer than the input. So an input without contacts gives a remesh
+ * without, and one with them a remesh with at most as many.
+ *
  * Termination. Every batch of a loop settles its first queue entry (its decision is always kept);
  * the other entries of a batch go back as they were (set aside, or to be decided again), and new
  * entries are pushed only by an applied operator, a bounded number each. Collapses remove a vertex,
@@ -83,7 +90,7 @@
  * runs then, alone, and what it changes counts as made.) The batches are chosen and kept the same
  * way on one thread as on several, so the operators and their order are the same on any number.
  * (The order is the queue's, but for the entries that a batch's operators push and those set
- * aside, which wait for the next batch. Meshes with seam copies have no batches: one at a time.)
+ * aside, which wait for the next batch. Meshes with seam or non-manifold copies have no batches: one at a time.)
  */
 #ifndef ebrRemesher_h
 #define ebrRemesher_h
@@ -248,7 +255,8 @@ constexpr double MinDiagonal = 1e-50;
  * Remeshes the triangle surface (points, tris) under options; `query` answers closest points on exactly
  * that triangle list.
  * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
- * \return ok == false with a message for non-manifold input, points of triangles with NaN or infinite
+ * \return ok == false with a message for non-manifold input with Options::refuseNonManifold (or
+ *         where no manifold sheets can be cut from it), points of triangles with NaN or infinite
  *         coordinates, a surface whose size is out of range (a coordinate beyond +-MaxCoordinate, or
  *         a bounding-box diagonal below MinDiagonal: double precision cannot hold the products of
  *         lengths the certificates and angles need), or invalid options; the input is untouched.

@@ -153,6 +153,7 @@ bool Remesher::setUp()
   for (auto& x : DecideScratch)
     x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), nt);
   Grid.rebuild(Remesh);
+  InputContacts = countContacts();
   Statistics.inputMinAngle = nt > 0 ? meshMinAngle() : 0;
   MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * Statistics.inputVertices + 1000;
   MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;

@@ -89,6 +89,9 @@ bool Remesher::splitLongestSide(int f, double alpha)
   // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.
   if (fh != Invalid && fo != Invalid && Remesh.to(Remesh.next(2 * e)) == Remesh.to(Remesh.next(2 * e + 1)))
     return false;
+  Contacts added; // (an input without contacts has a remesh without: halves of faces without any have none)
+  if (InputContacts.Meets > 0 && splitAddsContacts(e, mid, added))
+    return false;
   if (Recording)
   {
     // what the split changes: the two faces (their corners' rings), the input faces that name them
@@ -107,6 +110,8 @@ bool Remesher::splitLongestSide(int f, double alpha)
   }
   const InputDistance vi = queryNear(mid, Certs.vertex(a).F, Certs.vertex(b).F);
   const int v = Remesh.split(e, mid);
+  RemeshContacts.Meets += added.Meets;
+  RemeshContacts.Crossings += added.Crossings;
   SplitFloor.resize(Remesh.vertexCapacity(), -1.0);
   SplitFloor[v] = alpha;
   SplitCause.resize(Remesh.vertexCapacity(), Invalid);
@@ -144,6 +149,37 @@ bool Remesher::splitLongestSide(int f, double alpha)
   if (!Remesh.isDeletedFace(f))
     SplitCause[v] = f;
   return true;
+}
+
+// The halves of a face lie in it, so a split makes no contact where its faces had none; but the
+// halves of a face that crosses another may both cross it, and the crossing pairs multiply around
+// the input's own. The split is refused where the halves' contacts (or crossings) exceed the faces'
+// by more than the room the remesh has below the input's count (RemeshContacts, InputContacts):
+// the remesh never has more than the input. `added`: how many the split adds. The test is every
+// operator's (crossesOtherFaces()), on a proposal whose moved vertex is the one the split would
+// make (id -2, at mid). Splits are made one at a time, in the queue's order, so the room each
+// one sees does not depend on the threads.
+bool Remesher::splitAddsContacts(int e, const Vec3& mid, Contacts& added)
+{
+  Proposal& p = SplitProposal;
+  p.clear();
+  p.Moved = -2;
+  p.MovedPos = mid;
+  const int h = 2 * e;
+  for (int side : { h, h ^ 1 })
+  {
+    const int f = Remesh.face(side);
+    if (f == Invalid)
+      continue;
+    p.OldFaces.push_back(f);
+    const int apex = Remesh.to(Remesh.next(side));
+    const int from = Remesh.from(side), to = Remesh.to(side);
+    p.Tris.push_back({ f, { from, -2, apex }, {} });
+    p.Tris.push_back({ f, { -2, to, apex }, {} });
+  }
+  const Contacts room = { std::max(0, InputContacts.Meets - RemeshContacts.Meets),
+    std::max(0, InputContacts.Crossings - RemeshContacts.Crossings) };
+  return crossesOtherFaces(p, DecideScratch[0].Cross, room, &added);
 }
 
 } // namespace detail

@@ -380,12 +380,14 @@ inline bool segmentNearTriangle(const Vec3& p, const Vec3& q, const Vec3& a, con
            segmentSegmentDistance(p, q, b, c), segmentSegmentDistance(p, q, c, a) }) <= tol;
 }
 
-/// True if two faces of the soup meet or come within tol anywhere but where they must (their shared
-/// vertex or edge): crossing, touching, folded flat onto each other. An input without such a pair is
-/// "clean"; only then does a crossing of the output prove that an operator made it, since midpoint
-/// splits can turn an input's touching pair into sub-faces that cross properly.
-inline bool touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol)
+/// How many pairs of faces of the soup meet or come within tol anywhere but where they must (their
+/// shared vertex or edge): crossing, touching, folded flat onto each other (`stopAtOne`: 1 at the
+/// first). An input without such a pair is "clean"; only then does a crossing of the output prove
+/// that an operator made it, since midpoint splits can turn an input's touching pair into sub-faces
+/// that cross properly.
+inline int touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol, bool stopAtOne = true)
 {
+  int found = 0;
   for (size_t i = 0; i < T.size(); ++i)
     for (size_t j = i + 1; j < T.size(); ++j)
     {
@@ -445,9 +447,13 @@ inline bool touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol)
       else
         touch = true; // the same three vertices twice: two faces on top of each other
       if (touch)
-        return true;
+      {
+        ++found;
+        if (stopAtOne)
+          return found;
+      }
     }
-  return false;
+  return found;
 }
 
 /// Pairs of faces that share at most one vertex index and cross properly (boxes swept along x first).

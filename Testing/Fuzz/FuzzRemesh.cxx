@@ -15,6 +15,7 @@
 //    input and output is <= delta (1 + 1e-6) and <= the reported bound, up to coordinate rounding;
 //  - no new crossing: an input without crossing or touching faces gives an output without crossing
 //    faces (faces sharing an edge are left out, as the core leaves them to its fold-over test);
+//    one with them, an output with at most as many crossing pairs as the input has touching pairs;
 //  - aborting through the progress callback is reported, and a second run gives the same output.
 // A failed check prints the case and calls abort(), which libFuzzer records as a crash.
 // Environment: EBR_FUZZ_VERBOSE=1 prints each case and its outcome; EBR_FUZZ_DUMP=FILE.obj writes the
@@ -271,6 +272,14 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
   {
     const int x = crossingPairs(outS, T);
     FUZZ_CHECK(x == 0, "%d crossing face pairs in the output of a clean input", x);
+  }
+  else
+  {
+    // an input with contacts: the core never has more contacts than the input (its own count), so
+    // the output crosses in at most as many pairs as the input meets (with a far wider tolerance
+    // than the core's contact test)
+    const int x = crossingPairs(outS, T), in = touchingPairs(inS, inT, 1e-6 * inDiag, false);
+    FUZZ_CHECK(x <= in, "%d crossing face pairs in the output of an input with %d touching pairs", x, in);
   }
 
   // 6. abort
