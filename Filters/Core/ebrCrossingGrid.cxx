@@ -13,24 +13,55 @@ namespace detail
 {
 void CrossingGrid::cellsOfBox(const Vec3& lo, const Vec3& hi, std::vector<uint64_t>& keys) const
 {
+  cellsOfBox(lo, hi, keys, true);
+}
+
+void CrossingGrid::cellsOfBox(const Vec3& lo, const Vec3& hi, std::vector<uint64_t>& keys, bool query) const
+{
   keys.clear();
   int i0[3], i1[3];
   for (int k = 0; k < 3; ++k)
   {
-    i0[k] = static_cast<int>(std::floor((lo[k] - Origin[k]) / H));
-    i1[k] = static_cast<int>(std::floor((hi[k] - Origin[k]) / H));
+    // (clamped: a cell index beyond an int would be undefined, and the keys wrap at 2^21 anyway)
+    const double a = std::floor((lo[k] - Origin[k]) / H), b = std::floor((hi[k] - Origin[k]) / H);
+    i0[k] = static_cast<int>(std::max(-1073741824.0, std::min(a, 1073741824.0)));
+    i1[k] = static_cast<int>(std::max(-1073741824.0, std::min(b, 1073741824.0)));
+  }
+  constexpr uint32_t Mask = 0x1fffff; // (21 bits an axis: indices wrap, cells alias, never miss)
+  double cells = 1;
+  for (int k = 0; k < 3; ++k)
+    cells *= static_cast<double>(i1[k]) - static_cast<double>(i0[k]) + 1;
+  if (query && cells > 64.0 && cells > static_cast<double>(Cells.size()))
+  {
+    // A box wider than the occupied cells (a contact tolerance of rounding far from the origin, found
+    // by the fuzzer: a box of 10^8 cells around a surface of a few): the occupied cells in it, found
+    // by their wrapped indices, in key order.
+    for (const auto& c : Cells)
+    {
+      bool in = true;
+      for (int k = 0; k < 3 && in; ++k)
+      {
+        const uint32_t at = static_cast<uint32_t>(c.first >> (42 - 21 * k)) & Mask;
+        const double span = static_cast<double>(i1[k]) - static_cast<double>(i0[k]);
+        in = span >= Mask || ((at - static_cast<uint32_t>(i0[k])) & Mask) <= static_cast<uint32_t>(span);
+      }
+      if (in)
+        keys.push_back(c.first);
+    }
+    std::sort(keys.begin(), keys.end());
+    return;
   }
   for (int x = i0[0]; x <= i1[0]; ++x)
     for (int y = i0[1]; y <= i1[1]; ++y)
       for (int z = i0[2]; z <= i1[2]; ++z)
-        keys.push_back((static_cast<uint64_t>(static_cast<uint32_t>(x) & 0x1fffff) << 42) |
-          (static_cast<uint64_t>(static_cast<uint32_t>(y) & 0x1fffff) << 21) |
-          static_cast<uint64_t>(static_cast<uint32_t>(z) & 0x1fffff));
+        keys.push_back((static_cast<uint64_t>(static_cast<uint32_t>(x) & Mask) << 42) |
+          (static_cast<uint64_t>(static_cast<uint32_t>(y) & Mask) << 21) |
+          static_cast<uint64_t>(static_cast<uint32_t>(z) & Mask));
 }
 
 void CrossingGrid::cellsOfTriangle(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const
 {
-  cellsOfBox(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), keys);
+  cellsOfBox(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), keys, false);
 }
 
 // Rebuilt when a collapse pass has halved the face count and at the start of the angle pass

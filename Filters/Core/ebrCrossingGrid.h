@@ -41,7 +41,8 @@ public:
   void insert(const Mesh& mesh, int f);
   /// Removes face f from every cell it is listed in (nothing if it is not).
   void remove(int f);
-  /// Keys of the cells the box [lo, hi] covers.
+  /// Keys of the cells the box [lo, hi] covers that may hold a face (a box of more cells than are
+  /// occupied gets the occupied ones in it).
   void cellsOfBox(const Vec3& lo, const Vec3& hi, std::vector<uint64_t>& keys) const;
   /// The faces listed in a cell, or null for an empty cell.
   const std::vector<int>* cell(uint64_t key) const
@@ -56,6 +57,8 @@ public:
   std::string validate(const Mesh& mesh) const;
 
 private:
+  // (query false: every cell the box covers, as a face's insertion needs)
+  void cellsOfBox(const Vec3& lo, const Vec3& hi, std::vector<uint64_t>& keys, bool query) const;
   void cellsOfTriangle(const Vec3& a, const Vec3& b, const Vec3& c, std::vector<uint64_t>& keys) const;
   double H = 1;
   Vec3 Origin = Vec3::Zero();
