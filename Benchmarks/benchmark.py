@@ -7,7 +7,11 @@ angle, measured error, time, peak memory).
 
 Times are wall-clock seconds of the whole ebremesh process (read, remesh, write); peak memory is the
 process's maximum resident set size (os.wait4); the threads the runs used are printed after the table. "error" is the filter's own certified two-sided bound;
-with --meshmetrics (the independent CGAL-based checker) its certified upper bound and verdict are added.
+with --meshmetrics (the independent CGAL-based checker) its certified upper bound and verdict are added,
+measured against the input as the filter sees it (exact duplicate points welded, triangles that repeat
+a point or another triangle left out: cleaned_copy(), written beside the outputs), with the topology
+(components, boundary loops, Euler characteristic, orientability, non-manifold edges and points) and
+the intersecting face pairs of both.
 Sets: quick (elephant, bunny), issue (the benchmark table: twelve meshes at 30, 35 and 40 degrees,
 homer at 0.15%), shared (every .ply of --meshes at 30, 35 and 40 degrees).
 Not part of the test suite: timings belong in a table, not in assertions.
@@ -30,6 +34,49 @@ SETS = {
     # every mesh of ../shared/meshes (filled in from the directory) at 30, 35 and 40 degrees
     "shared": [],
 }
+
+
+def cleaned_copy(src, dst):
+    """The input as the filter sees it, for the checker's topology and crossing counts: exact duplicate
+    points welded, triangles that repeat a point or another triangle (either orientation) left out,
+    as the filter's documented repair does (an independent implementation, with VTK and numpy)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    r = vtkPLYReader()
+    r.SetFileName(src)
+    t = vtkTriangleFilter()
+    t.SetInputConnection(r.GetOutputPort())
+    t.Update()
+    pd = t.GetOutput()
+    pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
+    tri = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    uniq, inverse = np.unique(pts, axis=0, return_inverse=True)
+    tri = inverse.reshape(-1)[tri]
+    keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 0] != tri[:, 2])
+    tri = tri[keep]
+    _, first = np.unique(np.sort(tri, axis=1), axis=0, return_index=True)
+    tri = tri[np.sort(first)]
+    out = vtkPolyData()
+    p = vtkPoints()
+    p.SetDataTypeToDouble()
+    p.SetNumberOfPoints(len(uniq))
+    for i, x in enumerate(uniq):
+        p.SetPoint(i, x)
+    out.SetPoints(p)
+    cells = vtkCellArray()
+    offsets = numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(tri) + 1, 3, dtype=np.int64), deep=True)
+    conn = numpy_to_vtkIdTypeArray(tri.reshape(-1).astype(np.int64), deep=True)
+    cells.SetData(offsets, conn)
+    out.SetPolys(cells)
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(dst)
+    w.SetInputData(out)
+    w.Write()
 
 
 def shared_set(meshes_dir):
@@ -129,9 +176,14 @@ def main():
                f"| {int(s['output_faces'])} | {s['achieved_min_angle_deg']:.2f} | "
                f"{'yes' if s['reached_min_angle'] else 'no'} | {100 * s['achieved_max_error_abs'] / diag:.4f} ")
         if args.meshmetrics:
+            # (against the input as the filter sees it: welded, duplicate and repeated-point triangles
+            # out; the same surface, so the same distances)
+            clean = os.path.join(args.out, os.path.splitext(mesh)[0] + "_input_cleaned.vtp")
+            if not os.path.exists(clean):
+                cleaned_copy(src, clean)
             mrc, _, _, mout, _ = run_measured(
                 [args.meshmetrics, "--theta", str(theta), "--delta", str(delta / 100.0), "--hd-error",
-                 args.hd_error, "--no-cgal-bounded", "--no-approx", "--compact", src, dst], args.timeout)
+                 args.hd_error, "--no-cgal-bounded", "--no-approx", "--compact", clean, dst], args.timeout)
             try:
                 m = json.loads(mout)
                 h = m["hausdorff"]

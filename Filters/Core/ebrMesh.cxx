@@ -187,6 +187,18 @@ bool Mesh::isCollapseOk(int h) const
       return false;
     a = rotate(a);
   } while (a != sa);
+  // glued, no face may repeat another's corners (two sheets of a cut would then hold one triangle)
+  if (VCopy[v1] != v1)
+  {
+    a = VOut[v0];
+    do
+    {
+      const int x = HTo[a], y = HTo[HNext[a]];
+      if (HFace[a] != Invalid && x != v1 && y != v1 && gluedFaceExists(v1, x, y))
+        return false;
+      a = rotate(a);
+    } while (a != sa);
+  }
   return true;
 }
 
@@ -268,10 +280,38 @@ bool Mesh::isFlipOk(int e) const
   const int vc = HTo[HNext[h]], vd = HTo[HNext[o]];
   if (sameSurfaceVertex(vc, vd) || surfaceNeighbours(vc, vd))
     return false;
+  if (gluedFaceExists(vc, vd, va) || gluedFaceExists(vd, vc, vb))
+    return false; // (glued, a face would repeat another's corners)
   auto minValence = [&](int v) { return isBoundaryVertex(v) ? 2 : 3; };
   if (valence(va) <= minValence(va) || valence(vb) <= minValence(vb))
     return false;
   return true;
+}
+
+bool Mesh::gluedFaceExists(int a, int b, int c) const
+{
+  if (VCopy[a] == a || VCopy[b] == b || VCopy[c] == c)
+    return false; // (a corner without copies is in one sheet only: a second face of it would repeat edges)
+  int ca = a;
+  do
+  {
+    if (VOut[ca] != Invalid)
+    {
+      int h = VOut[ca], s = h;
+      do
+      {
+        if (HFace[h] != Invalid)
+        {
+          const int x = HTo[h], y = HTo[HNext[h]];
+          if ((sameSurfaceVertex(x, b) && sameSurfaceVertex(y, c)) || (sameSurfaceVertex(x, c) && sameSurfaceVertex(y, b)))
+            return true;
+        }
+        h = rotate(h);
+      } while (h != s);
+    }
+    ca = VCopy[ca];
+  } while (ca != a);
+  return false;
 }
 
 bool Mesh::isGluedEdge(int e) const

@@ -175,6 +175,9 @@ public:
    * glued surface's non-manifold edges, so the operators leave it alone.
    */
   bool isGluedEdge(int e) const;
+  /// True if a face has corners that are copies of a, b and c (all three with copies): glued back,
+  /// a new face (a, b, c) would repeat it. isCollapseOk() and isFlipOk() refuse to make one.
+  bool gluedFaceExists(int a, int b, int c) const;
   int faceVersion(int f) const { return FVersion[f]; }
   void touchFace(int f) { ++FVersion[f]; }
 

@@ -381,6 +381,7 @@ void remeshAndCheck(const std::string& what, const Soup& soup, double theta, boo
   CHECK_MSG(o.NonManifoldPoints == in.NonManifoldPoints,
     what + ": non-manifold points " + std::to_string(in.NonManifoldPoints.size()) + " -> " +
       std::to_string(o.NonManifoldPoints.size()) + " (or moved)");
+  CHECK_MSG(o.Tris.size() == trianglesOf(out).size(), what + ": a triangle repeats another's corners");
   CHECK_MSG(o.Euler == in.Euler, what + ": Euler characteristic " + std::to_string(in.Euler) + " -> " +
       std::to_string(o.Euler));
   CHECK_MSG(o.Components == in.Components, what + ": components " + std::to_string(in.Components) + " -> " +

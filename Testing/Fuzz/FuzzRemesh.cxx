@@ -176,6 +176,15 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
         edgeSet(P, out) == edgeSet(c.P, inTopo),
       "non-manifold edges %zu -> %zu, or not the input's", inTopo.nonManifoldEdges.size(),
       out.nonManifoldEdges.size());
+    // no triangle twice (a face of one sheet repeating another's corners), beyond the input's
+    auto repeated = [](Tris t) {
+      for (auto& f : t)
+        std::sort(f.begin(), f.end());
+      std::sort(t.begin(), t.end());
+      return static_cast<int>(t.size() - static_cast<size_t>(std::unique(t.begin(), t.end()) - t.begin()));
+    };
+    FUZZ_CHECK(repeated(T) <= repeated(inT), "%d triangles repeat another's corners (the input: %d)", repeated(T),
+      repeated(inT));
     FUZZ_CHECK(out.nonManifoldVertices.size() == inTopo.nonManifoldVertices.size() &&
         pointSet(P, out) == pointSet(c.P, inTopo),
       "non-manifold points %zu -> %zu, or not the input's", inTopo.nonManifoldVertices.size(),

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ebremeshIO.h
+ * @brief How ebremesh reads a surface file (readSurface()) and loads its STL/OBJ module; shared by
+ *        the tool and by its file-level fuzz target (Testing/Fuzz/FuzzFiles.cxx).
+ */
+#ifndef ebremeshIO_h
+#define ebremeshIO_h
+
+#include "vtkAlgorithm.h"
+#include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkObject;
+class vtkPolyData;
+
+namespace ebremesh
+{
+/// Collects error and warning messages of VTK objects instead of letting them go to the console,
+/// while the log lives (it stops watching them when it goes).
+struct MessageLog
+{
+  std::vector<std::string> Errors, Warnings;
+  MessageLog() = default;
+  MessageLog(const MessageLog&) = delete; // (the observers hold its address)
+  MessageLog& operator=(const MessageLog&) = delete;
+  ~MessageLog();
+  static void callback(vtkObject*, unsigned long event, void* clientData, void* callData);
+  void watch(vtkObject* o);
+
+private:
+  std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> Watched; // (object, observer)
+};
+
+/// The maker of STL/OBJ readers and writers of the module ebremeshGeometryIO, or null with `why`.
+using GeometryIOMaker = vtkAlgorithm* (*)(const char*, const char*, vtkPolyData*);
+GeometryIOMaker geometryModule(std::string& why);
+
+/// A reader (input null) or writer of `path` for .stl or .obj; null, with `why`, where it fails.
+vtkSmartPointer<vtkAlgorithm> geometryIO(
+  const std::string& ext, const std::string& path, vtkPolyData* input, std::string& why);
+
+/// Prints that `path` cannot be read or written (`what`), with the first error of `log` if any.
+void printCannot(const char* what, const std::string& path, const MessageLog& log);
+
+/**
+ * Reads the surface of `path` with a reader for `format` (vtp, vtk, ply, stl, obj), made into
+ * `reader`: the surface is the reader's output, so the caller keeps the reader for as long as it
+ * uses the surface. PLY and STL files are checked first (ebremeshFileCheck.h); a reader's error or
+ * warning, or a VTK generic warning while it reads, is a failure. Null, with the message printed
+ * ("ebremesh: cannot read PATH: why"), where the surface cannot be read.
+ */
+vtkPolyData* readSurface(
+  const std::string& path, const std::string& format, vtkSmartPointer<vtkAlgorithm>& reader);
+} // namespace ebremesh
+
+#endif
