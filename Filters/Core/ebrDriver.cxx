@@ -112,6 +112,13 @@ void Remesher::tracePhase(const char* what)
   std::fprintf(stderr, "   remesh-to-input bounds %lld, bisections %lld, proven violations %lld, budget exhausted %lld, wedge bounds %lld (certified %lld), prism bounds %lld (certified %lld)\n", isum(&Scratch::RCalls), isum(&Scratch::RSplits), isum(&Scratch::RViol), isum(&Scratch::RExhaust), isum(&Scratch::RFans), isum(&Scratch::RFanWins), isum(&Scratch::RPrisms), isum(&Scratch::RPrismWins));
   std::fprintf(stderr, "   seconds: vertex %.3f screening %.3f bounds and crossings (tasks) %.3f\n", osec(0), osec(1), osec(2));
   std::fprintf(stderr, "   input-to-remesh quick %lld, bounds %lld, bisections %lld, entries %lld exact %lld, wedge bounds %lld (certified %lld), local %lld\n", isum(&Scratch::IQuick), isum(&Scratch::ICalls), isum(&Scratch::ISplits), isum(&Scratch::IEntries), isum(&Scratch::IExact), isum(&Scratch::IFans), isum(&Scratch::IFanWins), isum(&Scratch::ILocal));
+  if (InputContacts.Meets > 0)
+  {
+    const Contacts now = countContacts();
+    std::fprintf(stderr, "   contacts (crossings): input %d (%d), remesh bound %d (%d), remesh now %d (%d)\n",
+      InputContacts.Meets, InputContacts.Crossings, RemeshContacts.Meets, RemeshContacts.Crossings, now.Meets,
+      now.Crossings);
+  }
   TraceLast = now;
 }
 
