@@ -45,6 +45,8 @@
  *    `MinimumAngle` cell value shows it). RefuseNonManifoldInput on makes such input an error naming
  *    how many edges or points are at fault and one example (an edge by its two point ids, or a
  *    point id; and, if points were welded, how to keep them apart).
+ *  - Cell arrays whose offsets do not rise from 0 to their connectivity's size (a corrupt file
+ *    read by a reader that did not notice) are an error.
  *  - More than VTK_INT_MAX points, or polygons and strips making more than VTK_INT_MAX triangles,
  *    are an error (the core indexes with int).
  *  - Points used by the surface must have finite coordinates: NaN or infinite ones are an error that

@@ -26,6 +26,33 @@ void forEachCell(vtkCellArray* cells, vtkIdType firstId, Visit&& visit)
   }
 }
 
+// True if the cell array's offsets describe its connectivity: the first 0, none decreasing, the
+// last the connectivity's size. A reader can make it otherwise (VTK's legacy reader with a binary
+// file of version 5.1 whose OFFSETS lie, found by the file-level fuzzer): its cells would then be
+// read outside their arrays.
+bool cellArrayIsConsistent(vtkCellArray* cells)
+{
+  if (!cells)
+    return true;
+  vtkDataArray* offsets = cells->GetOffsetsArray();
+  vtkDataArray* connectivity = cells->GetConnectivityArray();
+  if (!offsets || !connectivity || offsets->GetNumberOfComponents() != 1 ||
+    connectivity->GetNumberOfComponents() != 1)
+    return false;
+  const vtkIdType n = offsets->GetNumberOfTuples();
+  if (n == 0)
+    return connectivity->GetNumberOfTuples() == 0;
+  double previous = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double o = offsets->GetTuple1(i);
+    if ((i == 0 && o != 0) || o < previous)
+      return false;
+    previous = o;
+  }
+  return previous == static_cast<double>(connectivity->GetNumberOfTuples());
+}
+
 // Marks in `used` the points that the polygons and strips name. Every point a polygon or strip
 // names must exist and, being surface, be finite: checked before any triangulation sees the
 // coordinates. Polygons and strips with fewer than three points are dropped like vertex and line
@@ -197,6 +224,18 @@ bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimu
                                   << ") and SimplificationAngleGuard (" << simplificationAngleGuard
                                   << ") must be numbers in [0, 59] degrees.");
     return false;
+  }
+  {
+    const char* const names[] = { "vertex", "line", "polygon", "strip" };
+    vtkCellArray* arrays[] = { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() };
+    for (int k = 0; k < 4; ++k)
+      if (!cellArrayIsConsistent(arrays[k]))
+      {
+        vtkErrorWithObjectMacro(self, << "The input's " << names[k]
+                                      << " cells are corrupt: their offsets do not describe their connectivity"
+                                         " (not increasing from 0 to its size).");
+        return false;
+      }
   }
   const vtkIdType np = input->GetNumberOfPoints();
   const vtkIdType nVerts = input->GetNumberOfVerts(), nLines = input->GetNumberOfLines();

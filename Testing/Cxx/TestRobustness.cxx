@@ -701,6 +701,36 @@ TEST_CASE(BadInputMixedCells)
   checkCellIds(pd, f->GetOutput(), "InputCell", "mixed cells");
 }
 
+TEST_CASE(BadInputCorruptCellArrayIsAnError)
+{
+  // offsets that do not describe the connectivity (VTK's legacy reader returns such arrays for a
+  // binary version 5.1 file that lies, found by the file-level fuzzer): an error, no read outside
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    auto pd = makePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 } }, {});
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    const vtkIdType conn[] = { 0, 1, 2, 1, 3, 2 };
+    for (vtkIdType c : conn)
+      connectivity->InsertNextValue(c);
+    const vtkIdType good[] = { 0, 3, 6 };
+    for (vtkIdType o : good)
+      offsets->InsertNextValue(o);
+    if (variant == 0)
+      offsets->SetValue(2, 600000); // beyond the connectivity
+    else if (variant == 1)
+      offsets->SetValue(1, 7); // decreasing
+    else
+      offsets->SetValue(0, 2); // not from 0
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(offsets, connectivity);
+    pd->SetPolys(polys);
+    Log log;
+    auto f = run(pd, log);
+    CHECK_MSG(log.mentions(log.Errors, "polygon cells are corrupt"), all(log.Errors));
+    CHECK(f->GetOutput()->GetNumberOfCells() == 0);
+  }
+}
+
 TEST_CASE(BadInputShortCellsAreDropped)
 {
   // polygons and strips with fewer than three points are dropped with one warning, like vertex and
