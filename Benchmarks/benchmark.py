@@ -123,6 +123,9 @@ def run_measured(cmd, timeout):
 
 
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--clean-copy":
+        cleaned_copy(sys.argv[2], sys.argv[3])
+        return 0
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ebremesh", default="build/bin/ebremesh")
     here = os.path.dirname(os.path.abspath(__file__))
@@ -132,6 +135,9 @@ def main():
     ap.add_argument("--set", default="quick", choices=sorted(SETS))
     ap.add_argument("--out", default="benchmark-out")
     ap.add_argument("--timeout", type=float, default=1800)
+    ap.add_argument("--format", default="vtp", choices=["vtp", "ply"],
+                    help="output format: vtp (default) keeps the double-precision points the guarantees are "
+                         "about; ply stores 32-bit floats, whose rounding can make near-degenerate faces cross")
     ap.add_argument("--only", default="", help="comma-separated mesh files: run only these of the set")
     ap.add_argument("--threads", default="", help="ebremesh --threads (default: ebremesh's, the machine's "
                                                   "hardware threads, at most 2); the outputs do not depend on it")
@@ -160,7 +166,7 @@ def main():
             print(f"| {mesh} | {theta} | {delta} | missing | | | | | |")
             continue
         stem = f"{os.path.splitext(mesh)[0]}_t{theta}_d{delta}"
-        dst = os.path.join(args.out, stem + ".ply")
+        dst = os.path.join(args.out, stem + "." + args.format)
         stats = os.path.join(args.out, stem + ".json")
         rc, secs, rss, out, err = run_measured(
             [args.ebremesh, src, dst, "--min-angle", str(theta), "--max-error", str(delta),
@@ -180,7 +186,9 @@ def main():
             # out; the same surface, so the same distances)
             clean = os.path.join(args.out, os.path.splitext(mesh)[0] + "_input_cleaned.vtp")
             if not os.path.exists(clean):
-                cleaned_copy(src, clean)
+                # (in a process of its own: its VTK and numpy would otherwise be in this one's memory,
+                # which Linux counts in every later child's peak, fork to exec)
+                subprocess.run([sys.executable, os.path.abspath(__file__), "--clean-copy", src, clean], check=True)
             mrc, _, _, mout, _ = run_measured(
                 [args.meshmetrics, "--theta", str(theta), "--delta", str(delta / 100.0), "--hd-error",
                  args.hd_error, "--no-cgal-bounded", "--no-approx", "--compact", clean, dst], args.timeout)

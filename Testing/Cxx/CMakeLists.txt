@@ -60,3 +60,11 @@ target_link_libraries(TestNonManifold PRIVATE ErrorBoundedRemesh::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOXML VTK::IOPLY)
 add_test(NAME robust.nonmanifold COMMAND TestNonManifold)
 set_tests_properties(robust.nonmanifold PROPERTIES LABELS "robust" TIMEOUT 600)
+
+# ---- no new crossings on CAD parts that cross themselves (the fuzz target's own predicates) --------
+add_executable(TestCrossings TestCrossings.cxx)
+target_include_directories(TestCrossings PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Fuzz" "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(TestCrossings PRIVATE ErrorBoundedRemesh::Filters Eigen3::Eigen
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOXML VTK::IOPLY VTK::IOGeometry)
+add_test(NAME robust.crossings COMMAND TestCrossings "${ebr_data}")
+set_tests_properties(robust.crossings PROPERTIES LABELS "robust" TIMEOUT 600)
