@@ -31,7 +31,7 @@ void Remesher::anglePass()
   } marking(MarkChanges);
   Grid.rebuild(Remesh);
   // (the splits' room below the input's contacts: none to count where the input has none)
-  RemeshContacts = InputContacts.Meets > 0 ? countContacts() : Contacts();
+  RemeshContacts = CountedContacts = InputContacts.Meets > 0 ? countContacts() : Contacts();
   for (int f = 0; f < Remesh.faceCapacity(); ++f)
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));

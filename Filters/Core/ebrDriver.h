@@ -355,6 +355,9 @@ private:
   // the angle pass, raised by the splits that add some): the splits may add contacts while the
   // remesh has fewer than the input, every other operator none (crossesOtherFaces()).
   Contacts InputContacts, RemeshContacts;
+  Contacts CountedContacts; // RemeshContacts at its last exact count
+  int ContactRecounts = 0;
+  static constexpr int MaxContactRecounts = 32;
   Contacts contactsOfReplacedFaces(const Proposal& p, CrossScratch& x, int own) const;
   // Would splitting edge e at mid give its faces' halves more contacts than the faces had?
   bool splitAddsContacts(int e, const Vec3& mid, Contacts& added);

@@ -158,7 +158,7 @@ bool Remesher::splitLongestSide(int f, double alpha)
 // the remesh never has more than the input. `added`: how many the split adds. The test is every
 // operator's (crossesOtherFaces()), on a proposal whose moved vertex is the one the split would
 // make (id -2, at mid). Splits are made one at a time, in the queue's order, so the room each
-// one sees does not depend on the threads.
+// one sees does not depend on the threads (nor do the recounts: exact counts).
 bool Remesher::splitAddsContacts(int e, const Vec3& mid, Contacts& added)
 {
   Proposal& p = SplitProposal;
@@ -177,9 +177,22 @@ bool Remesher::splitAddsContacts(int e, const Vec3& mid, Contacts& added)
     p.Tris.push_back({ f, { from, -2, apex }, {} });
     p.Tris.push_back({ f, { -2, to, apex }, {} });
   }
-  const Contacts room = { std::max(0, InputContacts.Meets - RemeshContacts.Meets),
-    std::max(0, InputContacts.Crossings - RemeshContacts.Crossings) };
-  return crossesOtherFaces(p, DecideScratch[0].Cross, room, &added);
+  auto room = [&]() {
+    return Contacts{ std::max(0, InputContacts.Meets - RemeshContacts.Meets),
+      std::max(0, InputContacts.Crossings - RemeshContacts.Crossings) };
+  };
+  if (!crossesOtherFaces(p, DecideScratch[0].Cross, room(), &added))
+    return false;
+  // The bound only rises (the operators that remove contacts do not count them): where it has
+  // risen since the last count, count again, exactly, and try once more. At most
+  // MaxContactRecounts times a run: each count is a pass over the remesh.
+  if (RemeshContacts.Meets == CountedContacts.Meets && RemeshContacts.Crossings == CountedContacts.Crossings)
+    return true;
+  if (ContactRecounts >= MaxContactRecounts)
+    return true;
+  ++ContactRecounts;
+  RemeshContacts = CountedContacts = countContacts();
+  return crossesOtherFaces(p, DecideScratch[0].Cross, room(), &added);
 }
 
 } // namespace detail
