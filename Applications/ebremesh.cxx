@@ -61,8 +61,8 @@ const char* Usage =
   "  --refuse-non-manifold    fail on non-manifold input instead of remeshing it with its\n"
   "                           non-manifold edges and points kept in place\n"
   "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
-  "  --threads N              threads that certify the bounds (default 0: the machine's, at most\n"
-  "                           2; the output does not depend on it)\n"
+  "  --threads N              threads that certify the bounds (default 0: VTK's SMP setting,\n"
+  "                           the machine's hardware threads; the output does not depend on it)\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
 

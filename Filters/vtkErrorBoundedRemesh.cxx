@@ -33,6 +33,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkSMPTools.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -103,7 +104,8 @@ ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surfa
     opt.maxVertices = VTK_INT_MAX;
   opt.maxOperations = static_cast<long long>(p.MaximumNumberOfIterations);
   opt.certifyDepth = p.CertificationDepth;
-  opt.threads = p.NumberOfThreads;
+  // (0: what VTK's SMP tools are set to, the hardware threads by default)
+  opt.threads = p.NumberOfThreads > 0 ? p.NumberOfThreads : vtkSMPTools::GetEstimatedNumberOfThreads();
   return opt;
 }
 

@@ -300,8 +300,10 @@ public:
    * triangles it touches, the self-intersection test) and that decide batches of the next edges
    * of the simplification and coarsening queues, of the next faces of the angle pass and of the
    * next vertices of the final relocation (the batches are the same on any number of threads); 0
-   * (default) means the machine's hardware threads, at most 2; a larger number is capped at the
-   * machine's hardware threads (more would only spin against each other). The output and its arrays do not depend on it (the field data Threads
+   * (default) means what VTK's SMP tools are set to (vtkSMPTools::GetEstimatedNumberOfThreads():
+   * the hardware threads unless VTK_SMP_MAX_THREADS or vtkSMPTools::Initialize() says otherwise,
+   * 1 with the sequential backend); a larger number is capped at the machine's hardware threads
+   * and at 16 (more would only spin against each other). The output and its arrays do not depend on it (the field data Threads
    * says how many ran). The locator is queried by one thread at a time; progress is reported from
    * the calling thread. Range [0, 16].
    */

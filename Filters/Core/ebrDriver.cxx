@@ -82,7 +82,7 @@ void Remesher::startLanes()
   const int hardware = static_cast<int>(std::thread::hardware_concurrency());
   int threads = Opt.threads;
   if (threads <= 0)
-    threads = std::clamp(hardware, 1, 2);
+    threads = std::max(hardware, 1);
   threads = std::clamp(threads, 1, std::min(MaxThreads, hardware > 0 ? hardware : MaxThreads));
   Lanes = std::make_unique<TaskLanes>(threads);
   threads = Lanes->lanes(); // (fewer if the system refused a thread)

@@ -23,6 +23,7 @@
 #include "vtkMeshQuality.h"
 #include "vtkPlatonicSolidSource.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 #include "vtkVersionMacros.h"
@@ -1531,6 +1532,24 @@ TEST_CASE(FaultsThreadsGiveTheSequentialResults)
   }
   CHECK_MSG(sameContent(quads, quadsBefore), "the shared quad input was modified");
   CHECK(quads->GetMTime() == quadsTime);
+}
+
+TEST_CASE(FaultsDefaultThreadsAreVTKsAndChangeNothing)
+{
+  // NumberOfThreads 0: what vtkSMPTools is set to (no cap of 2), at most the hardware's and 16;
+  // the output is the one thread's
+  auto input = bareMesh("genus2.vtp");
+  Log l0, l1;
+  auto f0 = run(input, l0);
+  auto f1 = run(input, l1, [](vtkErrorBoundedRemesh* r) { r->SetNumberOfThreads(1); });
+  const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int expected = std::min({ 16, hardware, std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()) });
+  CHECK_MSG(field(f0->GetOutput(), "Threads") == expected,
+    std::to_string(field(f0->GetOutput(), "Threads")) + " threads, expected " + std::to_string(expected));
+  CHECK(field(f1->GetOutput(), "Threads") == 1);
+  CHECK(sameGeometry(f0->GetOutput(), f1->GetOutput()));
+  CHECK(sameArray(f0->GetOutput()->GetCellData()->GetArray("ApproximationError"),
+    f1->GetOutput()->GetCellData()->GetArray("ApproximationError")));
 }
 
 TEST_CASE(FaultsCapsWarnAndKeepTheMeshValid)
