@@ -51,6 +51,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -86,6 +87,23 @@ bool abortRequested(vtkAlgorithm* self)
 }
 
 
+// NumberOfThreads 0: what VTK's SMP tools are set to. A sequential backend that nobody chose (the
+// default of Debian's and ParaView 5.11's VTK, where STDThread is built too) says nothing about the
+// user's wish: then the hardware threads (the core's 0), or VTK_SMP_MAX_THREADS where set. Chosen
+// by VTK_SMP_BACKEND_IN_USE=Sequential, it is one thread.
+int defaultThreads()
+{
+  const char* backend = vtkSMPTools::GetBackend();
+  if (backend && std::string(backend) != "Sequential")
+    return std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  if (chosen && std::string(chosen) == "Sequential")
+    return 1;
+  const char* limit = std::getenv("VTK_SMP_MAX_THREADS");
+  const int n = limit ? std::atoi(limit) : 0;
+  return n > 0 ? n : 0;
+}
+
 ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surface& surface)
 {
   ebr::Options opt;
@@ -104,8 +122,7 @@ ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surfa
     opt.maxVertices = VTK_INT_MAX;
   opt.maxOperations = static_cast<long long>(p.MaximumNumberOfIterations);
   opt.certifyDepth = p.CertificationDepth;
-  // (0: what VTK's SMP tools are set to, the hardware threads by default)
-  opt.threads = p.NumberOfThreads > 0 ? p.NumberOfThreads : vtkSMPTools::GetEstimatedNumberOfThreads();
+  opt.threads = p.NumberOfThreads > 0 ? p.NumberOfThreads : defaultThreads();
   return opt;
 }
 

@@ -300,10 +300,12 @@ public:
    * triangles it touches, the self-intersection test) and that decide batches of the next edges
    * of the simplification and coarsening queues, of the next faces of the angle pass and of the
    * next vertices of the final relocation (the batches are the same on any number of threads); 0
-   * (default) means what VTK's SMP tools are set to (vtkSMPTools::GetEstimatedNumberOfThreads():
-   * the hardware threads unless VTK_SMP_MAX_THREADS or vtkSMPTools::Initialize() says otherwise,
-   * 1 with the sequential backend); a larger number is capped at the machine's hardware threads
-   * and at 16 (more would only spin against each other). The output and its arrays do not depend on it (the field data Threads
+   * (default) means what VTK's SMP tools are set to (vtkSMPTools::GetEstimatedNumberOfThreads(),
+   * which follows VTK_SMP_MAX_THREADS and vtkSMPTools::Initialize()), and the hardware threads
+   * (or VTK_SMP_MAX_THREADS) where the backend is the sequential one by default, as in Debian's
+   * and ParaView 5.11's VTK; one thread where VTK_SMP_BACKEND_IN_USE=Sequential chooses it. A
+   * larger number is capped at the machine's hardware threads and at 16 (more would only spin
+   * against each other). The output and its arrays do not depend on it (the field data Threads
    * says how many ran). The locator is queried by one thread at a time; progress is reported from
    * the calling thread. Range [0, 16].
    */
