@@ -67,8 +67,11 @@
  * come closer than 1e-9 of the longest edge (faces sharing an edge are the fold-over test's). An
  * operator may not give its new triangles more contacts, nor more proper crossings, than the faces
  * they replace had; a split (whose halves lie in their faces, so only multiply the contacts these
- * had) only while the remesh has fewer than the input. So an input without contacts gives a remesh
- * without, and one with them a remesh with at most as many.
+ * had) only while the remesh has fewer than the input. So an input without crossings or touching
+ * faces gives a remesh without, and one with them a remesh with at most as many. (Within the
+ * tolerance band the count is not exact: the test takes the tolerance of one face of a pair, and
+ * where the input has no contacts splits are not tested, so the halves of a face flatter than the
+ * tolerance may come within it of a former neighbour. Neither makes a crossing or a touch.)
  *
  * Termination. Every batch of a loop settles its first queue entry (its decision is always kept);
  * the other entries of a batch go back as they were (set aside, or to be decided again), and new
