@@ -385,7 +385,9 @@ inline bool segmentNearTriangle(const Vec3& p, const Vec3& q, const Vec3& a, con
 /// first). An input without such a pair is "clean"; only then does a crossing of the output prove
 /// that an operator made it, since midpoint splits can turn an input's touching pair into sub-faces
 /// that cross properly.
-inline int touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol, bool stopAtOne = true)
+/// `onlyShared` >= 0: only pairs with that many shared vertices (2: faces of one edge folded flat).
+inline int touchingPairs(
+  const std::vector<Vec3>& P, const Tris& T, double tol, bool stopAtOne = true, int onlyShared = -1)
 {
   int found = 0;
   for (size_t i = 0; i < T.size(); ++i)
@@ -407,6 +409,8 @@ inline int touchingPairs(const std::vector<Vec3>& P, const Tris& T, double tol, 
         return segmentNearTriangle(p, P[S[(k + 1) % 3]], P[U[0]], P[U[1]], P[U[2]], tol);
       };
       bool touch = false;
+      if (onlyShared >= 0 && shared != onlyShared)
+        continue;
       if (shared == 0)
       {
         for (int k = 0; k < 3 && !touch; ++k)

@@ -282,11 +282,13 @@ void checkOutput(const Case& c, const Tris& inT, const Topology& inTopo, const e
     const int x = crossingPairs(outS, T);
     FUZZ_CHECK(x == 0, "%d crossing face pairs in the output of a clean input", x);
   }
-  else
+  else if (!touchingPairs(inS, inT, 1e-6 * inDiag, true, 2))
   {
     // an input with contacts: the core never has more contacts than the input (its own count), so
     // the output crosses in at most as many pairs as the input meets (with a far wider tolerance
-    // than the core's contact test)
+    // than the core's contact test). Not checked where faces of one edge fold flat onto each other:
+    // the core leaves such pairs to its fold-over test and does not count them, and the halves of
+    // folded faces, no longer neighbours, can cross (docs/ROBUSTNESS.md, "Not covered").
     const int x = crossingPairs(outS, T), in = touchingPairs(inS, inT, 1e-6 * inDiag, false);
     FUZZ_CHECK(x <= in, "%d crossing face pairs in the output of an input with %d touching pairs", x, in);
   }
