@@ -245,6 +245,16 @@ std::vector<uint8_t> findCuts(const Triangles& tris, int np, std::vector<int>& a
   return cut;
 }
 
+// Whether two triangles have the same three points (in any order).
+bool repeatsATriangle(const Triangles& tris)
+{
+  std::vector<std::array<int, 3>> keys(tris);
+  for (auto& k : keys)
+    std::sort(k.begin(), k.end());
+  std::sort(keys.begin(), keys.end());
+  return std::adjacent_find(keys.begin(), keys.end()) != keys.end();
+}
+
 // 4. Vertex fans: corners joined across manifold, non-seam edges form one vertex copy. Joining
 //    across seams and non-manifold edges too tells pinched (non-manifold) vertices apart from cut
 //    ones.
@@ -350,6 +360,15 @@ Mesh::BuildReport Mesh::fromTriangles(
   UnionFind copies(3 * static_cast<int>(tris.size()));
   if (!findVertexCopies(tris, np, across, cut, nonManifoldUses, nonManifold, copies, rep))
     return rep;
+  if ((rep.nonManifoldEdges > 0 || rep.nonManifoldVertices > 0) && repeatsATriangle(tris))
+  {
+    // (two faces on the same three points make sheets that fold onto each other along the cuts:
+    // the fuzzer found their splits adding non-manifold edges. The filter drops such triangles.)
+    rep.ok = false;
+    rep.message = "a non-manifold surface with a triangle twice (the same three points, either "
+                  "orientation): drop duplicate triangles first";
+    return rep;
+  }
   const std::vector<int> cornerVertex = buildVertices(points, tris, copies, cut);
   if (!buildHalfedges(tris, cornerVertex, rep))
     return rep;

@@ -259,7 +259,8 @@ constexpr double MinDiagonal = 1e-50;
  * that triangle list.
  * \pre tris index points, no triangle repeats a vertex (see dropRepeatedVertexFaces), options.maxError > 0.
  * \return ok == false with a message for non-manifold input with Options::refuseNonManifold (or
- *         where no manifold sheets can be cut from it), points of triangles with NaN or infinite
+ *         where no manifold sheets can be cut from it, or it has a triangle twice: the filter drops
+ *         duplicate triangles first), points of triangles with NaN or infinite
  *         coordinates, a surface whose size is out of range (a coordinate beyond +-MaxCoordinate, or
  *         a bounding-box diagonal below MinDiagonal: double precision cannot hold the products of
  *         lengths the certificates and angles need), or invalid options; the input is untouched.

@@ -387,6 +387,14 @@ void runCase(const Case& c)
     expect = Refuse, reason = "a face repeats a vertex";
   else if (!topo.manifold && opt.refuseNonManifold)
     expect = Refuse, reason = "non-manifold input";
+  else if (!topo.manifold && [&] {
+             Tris k = tris;
+             for (auto& t : k)
+               std::sort(t.begin(), t.end());
+             std::sort(k.begin(), k.end());
+             return std::adjacent_find(k.begin(), k.end()) != k.end();
+           }())
+    expect = Refuse, reason = "a non-manifold input with a triangle twice";
   else
     expect = Remesh;
 
