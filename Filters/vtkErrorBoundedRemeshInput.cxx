@@ -30,27 +30,34 @@ void forEachCell(vtkCellArray* cells, vtkIdType firstId, Visit&& visit)
 // last the connectivity's size. A reader can make it otherwise (VTK's legacy reader with a binary
 // file of version 5.1 whose OFFSETS lie, found by the file-level fuzzer): its cells would then be
 // read outside their arrays.
-bool cellArrayIsConsistent(vtkCellArray* cells)
+// (read through the typed arrays' GetValue: vtkDataArray::GetTuple1 goes through a scratch tuple of
+// the array's own, which two filters reading one input from two threads would share)
+template <class Array>
+bool offsetsAreConsistent(Array* offsets, Array* connectivity)
 {
-  if (!cells)
-    return true;
-  vtkDataArray* offsets = cells->GetOffsetsArray();
-  vtkDataArray* connectivity = cells->GetConnectivityArray();
-  if (!offsets || !connectivity || offsets->GetNumberOfComponents() != 1 ||
-    connectivity->GetNumberOfComponents() != 1)
+  if (!offsets || !connectivity)
     return false;
-  const vtkIdType n = offsets->GetNumberOfTuples();
+  const vtkIdType n = offsets->GetNumberOfValues();
   if (n == 0)
-    return connectivity->GetNumberOfTuples() == 0;
-  double previous = 0;
+    return connectivity->GetNumberOfValues() == 0;
+  vtkIdType previous = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double o = offsets->GetTuple1(i);
+    const vtkIdType o = static_cast<vtkIdType>(offsets->GetValue(i));
     if ((i == 0 && o != 0) || o < previous)
       return false;
     previous = o;
   }
-  return previous == static_cast<double>(connectivity->GetNumberOfTuples());
+  return previous == connectivity->GetNumberOfValues();
+}
+
+bool cellArrayIsConsistent(vtkCellArray* cells)
+{
+  if (!cells)
+    return true;
+  return cells->IsStorage64Bit()
+    ? offsetsAreConsistent(cells->GetOffsetsArray64(), cells->GetConnectivityArray64())
+    : offsetsAreConsistent(cells->GetOffsetsArray32(), cells->GetConnectivityArray32());
 }
 
 // Marks in `used` the points that the polygons and strips name. Every point a polygon or strip
