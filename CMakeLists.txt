@@ -64,7 +64,7 @@ endif()
 # ---- VTK mode ------------------------------------------------------------------------------------
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel
-  IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersVerdict FiltersSources)
+  IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersVerdict FiltersSources ParallelCore)
 message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 vtk_module_scan(

@@ -7,6 +7,7 @@ list(TRANSFORM ebr_core_header_names PREPEND "Core/" OUTPUT_VARIABLE ebr_core_he
 vtk_module_add_module(ErrorBoundedRemesh::Filters
   CLASSES vtkErrorBoundedRemesh
   SOURCES ${ebr_core_sources} vtkErrorBoundedRemeshInput.cxx vtkErrorBoundedRemeshOutput.cxx
+    vtkErrorBoundedRemeshPieces.cxx
   PRIVATE_HEADERS ${ebr_core_headers} vtkErrorBoundedRemeshSteps.h)
 vtk_module_include(ErrorBoundedRemesh::Filters
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")

@@ -20,6 +20,8 @@
 //  6. carryInputArrays: carry the input's arrays over (closest point on the input);
 //     writeQualityArrays: the MinimumAngle and ApproximationError cell arrays.
 //  7. writeSummary: the run summary as field data; then the results of the run (the getters).
+// On several processes (vtkErrorBoundedRemeshPieces.cxx) the pieces are gathered on process 0 first,
+// which runs these steps on the whole surface; the results are then shared with the others.
 // The input is only read (no InitTraversal on its cell arrays), so it is never modified.
 #include "vtkErrorBoundedRemesh.h"
 #include "vtkErrorBoundedRemeshSteps.h"
@@ -46,7 +48,9 @@
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
+#include "vtkMultiProcessController.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVersionMacros.h"
 
 #include <algorithm>
@@ -162,7 +166,28 @@ bool runCore(vtkErrorBoundedRemesh* self, ebr::Options options, const Surface& s
 using namespace ebrvtk;
 
 //------------------------------------------------------------------------------
-vtkErrorBoundedRemesh::vtkErrorBoundedRemesh() = default;
+vtkErrorBoundedRemesh::vtkErrorBoundedRemesh()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkErrorBoundedRemesh::~vtkErrorBoundedRemesh()
+{
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkErrorBoundedRemesh, Controller, vtkMultiProcessController);
+
+//------------------------------------------------------------------------------
+// Any piece of any partition is fine: RequestData gathers them all.
+int vtkErrorBoundedRemesh::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
 
 //------------------------------------------------------------------------------
 int vtkErrorBoundedRemesh::RequestData(
@@ -170,6 +195,14 @@ int vtkErrorBoundedRemesh::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    return this->RemeshPieces(input, output);
+  return this->RemeshSurface(input, output);
+}
+
+//------------------------------------------------------------------------------
+int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output)
+{
   this->AchievedMinimumAngle = 0;
   this->AchievedMaximumError = 0;
   this->AbsoluteErrorBound = 0;
@@ -253,4 +286,5 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AchievedMaximumError: " << this->AchievedMaximumError << "\n";
   os << indent << "AbsoluteErrorBound: " << this->AbsoluteErrorBound << "\n";
   os << indent << "ReachedMinimumAngle: " << this->ReachedMinimumAngle << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

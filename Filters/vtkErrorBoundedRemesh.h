@@ -118,6 +118,19 @@
  * which nothing else can be certified), the output is the mesh the pass started from (after the
  * simplification), with a warning.
  *
+ * Parallel (MPI) pipelines, as in ParaView's pvserver or `mpiexec pvbatch`: where the controller
+ * (SetController; by default the global one) has several processes, each holding a piece of the
+ * surface, the pieces are gathered on process 0, welded there by identical coordinates (the copies
+ * of the points on the seams between pieces; this happens whatever WeldDuplicatePoints says),
+ * their ghost cells left out, and remeshed as the one surface they make. So the output is
+ * watertight across the seams, has the whole input's topology, and its bound is relative to the
+ * whole input's bounding box. Process 0's output is the whole remeshed surface; the other
+ * processes' outputs are empty; the results of the run (the getters) are the same on every process.
+ * The remeshing itself runs on process 0 only (on its NumberOfThreads): more processes do not make
+ * it faster, and process 0 needs the memory of a serial run of the whole surface. Its piece request
+ * is handled (CAN_HANDLE_PIECE_REQUEST): a pipeline may hand it any partition, overlapping pieces
+ * included (triangles that come twice are dropped as repeated).
+ *
  * @warning Interpolated point data is that of the input at the closest point: normals carried this
  * way describe the input, not the remeshed triangles, and are not renormalised.
  *
@@ -128,6 +141,8 @@
 
 #include "vtkErrorBoundedRemeshFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 
 class VTKERRORBOUNDEDREMESHFILTERS_EXPORT vtkErrorBoundedRemesh : public vtkPolyDataAlgorithm
 {
@@ -321,15 +336,31 @@ public:
   vtkGetMacro(ReachedMinimumAngle, bool);
   ///@}
 
+  ///@{
+  /**
+   * The processes whose pieces make the surface (see the class description). Default: the global
+   * controller (vtkMultiProcessController::GetGlobalController()), none in a serial program;
+   * nullptr or a single process: the input is remeshed as it is.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Names of the output arrays.
   static const char* MinimumAngleArrayName() { return "MinimumAngle"; }
   static const char* ApproximationErrorArrayName() { return "ApproximationError"; }
 
 protected:
   vtkErrorBoundedRemesh();
-  ~vtkErrorBoundedRemesh() override = default;
+  ~vtkErrorBoundedRemesh() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The serial run: remesh `input` (one whole surface) into `output`, set the results.
+  int RemeshSurface(vtkPolyData* input, vtkPolyData* output);
+  /// The parallel run (vtkErrorBoundedRemeshPieces.cxx): gather `piece` of every process on
+  /// process 0, remesh the whole there, share the results. Collective.
+  int RemeshPieces(vtkPolyData* piece, vtkPolyData* output);
 
   double MinimumAngle = 30.0;
   double MaximumHausdorffDistance = 0.002;
@@ -351,6 +382,8 @@ protected:
   double AchievedMaximumError = 0.0;
   double AbsoluteErrorBound = 0.0;
   bool ReachedMinimumAngle = false;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkErrorBoundedRemesh(const vtkErrorBoundedRemesh&) = delete;

@@ -30,6 +30,41 @@ set_tests_properties(ebr.paraview.example.pipeline PROPERTIES
 set_tests_properties(ebr.paraview.properties ebr.paraview.pvpython ebr.paraview.pvbatch
   ebr.paraview.example.pipeline PROPERTIES TIMEOUT 300)
 
+# pvbatch on 1, 2 and 4 MPI ranks (Open MPI comes with Debian's ParaView): the surface in pieces,
+# one per rank (RedistributeDataSet), remeshed into one watertight surface with the guarantees on
+# the whole input; a closed surface, an open one, three components, and pieces with ghost layers.
+# Any warning of the filter fails the test (a ghost cell remeshed twice is one: "duplicate triangle").
+find_program(EBR_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+set(ebr_mpi_tests)
+foreach(ranks 1 2 4)
+  foreach(case closed open components)
+    list(APPEND ebr_mpi_tests "${case}.${ranks}")
+  endforeach()
+endforeach()
+list(APPEND ebr_mpi_tests "closed.2.ghosts" "components.4.ghosts")
+foreach(t IN LISTS ebr_mpi_tests)
+  string(REPLACE "." ";" parts "${t}")
+  list(GET parts 0 case)
+  list(GET parts 1 ranks)
+  set(extra)
+  if(t MATCHES "ghosts$")
+    set(extra --ghosts)
+  endif()
+  add_test(NAME ebr.paraview.mpi.${t}
+    COMMAND "${EBR_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks} "${EBR_PVBATCH}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelPieces.py" "${ebr_plugin}" ${case} --ranks ${ranks} ${extra})
+  set_tests_properties(ebr.paraview.mpi.${t} PROPERTIES TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "WARN\\|[^\n]*vtkErrorBoundedRemesh")
+endforeach()
+# the same through a pvserver on 4 ranks with pvpython as its client (how the GUI uses it)
+find_program(EBR_PVSERVER pvserver REQUIRED)
+add_test(NAME ebr.paraview.mpi.pvserver.components.4
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run-pvserver-test.sh" "${EBR_MPIEXEC}" "${EBR_PVSERVER}"
+    "${EBR_PVPYTHON}" 4 "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelPieces.py" "${ebr_plugin}" components
+    --ranks 4)
+set_tests_properties(ebr.paraview.mpi.pvserver.components.4 PROPERTIES TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "WARN\\|[^\n]*vtkErrorBoundedRemesh")
+
 if(EBR_XVFB_RUN)
   set(ebr_xvfb "${CMAKE_CURRENT_SOURCE_DIR}/run-with-xvfb.sh")
   # rendering compared with a baseline image
