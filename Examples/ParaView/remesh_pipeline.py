@@ -8,12 +8,19 @@ The plugin is loaded from --plugin if given, else it must be autoloaded through 
 Without --input the source is a Sphere with bad pole triangles. The pipeline is
 source -> Triangulate -> Error-Bounded Remesh, and the result
 is written (.vtp) with the run summary printed. Exit code 1 if the filter breaks its error bound.
+
+On several MPI ranks (`mpiexec -n 4 pvbatch Examples/ParaView/remesh_pipeline.py ...`, or a
+pvserver started with mpiexec) the source is first spread over the ranks (RedistributeDataSet,
+then ExtractSurface), as a large surface is in a parallel session; the filter puts the pieces
+together again and returns one remeshed surface.
 """
 import argparse
 import sys
 
-from paraview.simple import LoadPlugin, OpenDataFile, Sphere, Triangulate, SaveData, Delete
+from paraview.simple import (LoadPlugin, OpenDataFile, Sphere, Triangulate, Delete,
+                             RedistributeDataSet, ExtractSurface)
 from paraview import servermanager
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--input")
@@ -32,16 +39,26 @@ if "ErrorBoundedRemesh" not in globals():
     sys.exit("the ErrorBoundedRemesh plugin is not loaded: pass --plugin or set PV_PLUGIN_PATH")
 
 source = OpenDataFile(a.input) if a.input else Sphere(ThetaResolution=32, PhiResolution=8)
-triangles = Triangulate(Input=source)
-remesh = ErrorBoundedRemesh(Input=triangles)  # noqa: F821 (defined by the plugin)
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+stages = [source]
+if ranks > 1:
+    stages.append(RedistributeDataSet(Input=stages[-1]))
+    stages.append(ExtractSurface(Input=stages[-1]))
+stages.append(Triangulate(Input=stages[-1]))
+remesh = ErrorBoundedRemesh(Input=stages[-1])  # noqa: F821 (defined by the plugin)
 remesh.MinimumAngle = a.min_angle
 remesh.MaximumHausdorffDistance = a.hausdorff
 remesh.HausdorffDistanceMode = "Relative to bounding-box diagonal"
 remesh.UpdatePipeline()
 remesh.UpdatePropertyInformation()
-SaveData(a.output, proxy=remesh)
 
+# (Fetch brings every rank's output here; SaveData would want .pvtp on several ranks)
 out = servermanager.Fetch(remesh)
+writer = vtkXMLPolyDataWriter()
+writer.SetFileName(a.output)
+writer.SetInputData(out)
+writer.Write()
+print("ranks                    %d" % ranks)
 fd = out.GetFieldData()
 # the summary values are numeric arrays; field data carried over from the input may hold others
 for k in ("InputMinimumAngle", "AchievedMinimumAngle", "AchievedMaximumError", "HausdorffDistanceBound",
@@ -53,8 +70,8 @@ print("wrote", a.output)
 err = out.GetCellData().GetArray("ApproximationError").GetRange()[1]
 bound = remesh.GetPropertyValue("AbsoluteErrorBound")
 Delete(remesh)
-Delete(triangles)
-Delete(source)
+for stage in reversed(stages):
+    Delete(stage)
 if err > bound:
     print("remesh_pipeline: error bound broken (%g > %g)" % (err, bound))
     sys.exit(1)
