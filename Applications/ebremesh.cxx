@@ -62,7 +62,8 @@ const char* Usage =
   "                           non-manifold edges and points kept in place\n"
   "  --no-input-arrays        do not carry the input's point, cell and field data to the output\n"
   "  --threads N              threads that certify the bounds (default 0: VTK's SMP setting,\n"
-  "                           the machine's hardware threads; the output does not depend on it)\n"
+  "                           the processors this process may run on; the output does not\n"
+  "                           depend on it)\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
 

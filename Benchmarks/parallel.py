@@ -5,12 +5,13 @@
         [--meshes DIR] [--names m01_bunny,m23_igea,m02_dragon] [--ranks 1,2,4] [--min-angle 30]
 
 For each mesh and rank count it runs
-    mpiexec -n N /usr/bin/time -f ... pvbatch Benchmarks/parallel_run.py ...
+    mpiexec --bind-to none -n N /usr/bin/time -f ... pvbatch Benchmarks/parallel_run.py ...
 whose pipeline is PLYReader -> RedistributeDataSet -> ExtractSurface -> ErrorBoundedRemesh (what a
 user of a parallel pvserver has), and prints a Markdown table: the remesh filter's own update time
 (the pipeline before it is updated first and not counted), every rank's peak resident memory
 (/usr/bin/time's maximum resident set size of each pvbatch process, rank order not known), the faces
-out, and the faces of the serial run (N = 1) for comparison.
+out, and the faces of the serial run (N = 1) for comparison. `--bind-to none`, as the README
+says: rank 0 does the remeshing, on threads that need the cores Open MPI would bind to other ranks.
 """
 import argparse
 import json
@@ -40,7 +41,7 @@ for name in a.names.split(","):
     for n in [int(r) for r in a.ranks.split(",")]:
         with tempfile.TemporaryDirectory() as tmp:
             result = os.path.join(tmp, "result.json")
-            cmd = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", str(n), "/usr/bin/time", "-f",
+            cmd = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-n", str(n), "/usr/bin/time", "-f",
                    "ebr-maxrss-kb %M", "pvbatch", os.path.join(here, "parallel_run.py"), a.plugin, path, result,
                    str(a.min_angle), str(a.hausdorff)]
             p = subprocess.run(cmd, capture_output=True, text=True)

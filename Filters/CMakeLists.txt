@@ -13,6 +13,13 @@ vtk_module_include(ErrorBoundedRemesh::Filters
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(ErrorBoundedRemesh::Filters
   PRIVATE Eigen3::Eigen Threads::Threads)
+# In the ParaView plugin, the ranks that wait for rank 0's remeshing (vtkErrorBoundedRemeshPieces.cxx)
+# do so in a non-blocking MPI receive instead of a broadcast that spins on a core. Not in VTK mode:
+# there VTK::ParallelMPI would make every C++ application that finds this package find MPI too.
+if(BUILD_PARAVIEW_PLUGIN AND TARGET VTK::ParallelMPI)
+  vtk_module_link(ErrorBoundedRemesh::Filters PRIVATE VTK::ParallelMPI)
+  vtk_module_definitions(ErrorBoundedRemesh::Filters PRIVATE EBR_WAIT_IN_MPI_RECEIVE=1)
+endif()
 # Only the filter class is the library's interface (its export macro): the core's symbols stay
 # internal, so its calls between inline helpers bind directly instead of through the PLT.
 vtk_module_set_properties(ErrorBoundedRemesh::Filters

@@ -316,10 +316,11 @@ public:
    * of the simplification and coarsening queues, of the next faces of the angle pass and of the
    * next vertices of the final relocation (the batches are the same on any number of threads); 0
    * (default) means what VTK's SMP tools are set to (vtkSMPTools::GetEstimatedNumberOfThreads(),
-   * which follows VTK_SMP_MAX_THREADS and vtkSMPTools::Initialize()), and the hardware threads
-   * (or VTK_SMP_MAX_THREADS) where the backend is the sequential one by default, as in Debian's
+   * which follows VTK_SMP_MAX_THREADS and vtkSMPTools::Initialize()), and the processors the
+   * process may run on (or VTK_SMP_MAX_THREADS) where the backend is the sequential one by default, as in Debian's
    * and ParaView 5.11's VTK; one thread where VTK_SMP_BACKEND_IN_USE=Sequential chooses it. A
-   * larger number is capped at the machine's hardware threads and at 16 (more would only spin
+   * larger number is capped at the processors the process may run on (the hardware threads, or
+   * fewer where the process is bound to some: an MPI rank bound to one core runs one) and at 16 (more would only spin
    * against each other). The output and its arrays do not depend on it (the field data Threads
    * says how many ran). The locator is queried by one thread at a time; progress is reported from
    * the calling thread. Range [0, 16].

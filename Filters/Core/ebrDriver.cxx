@@ -9,6 +9,10 @@
 // then, where theta was not reached, the escalation rounds and the return to the angle pass's start.
 #include "ebrDriver.h"
 
+#if defined(__linux__)
+#include <sched.h> // sched_getaffinity
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -74,12 +78,31 @@ bool Remesher::checkOptions()
   return true;
 }
 
+// The processors this process may run on: its CPU affinity where the system tells it (Linux), else
+// the hardware threads (0 if unknown). An MPI launcher binds each rank to its cores (Open MPI binds
+// to one core per rank by default); two lanes on one core spin against each other, which made the
+// bunny on one pvbatch rank 3x slower than the same run unbound.
+static int usableProcessors()
+{
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0)
+  {
+    const int n = CPU_COUNT(&set);
+    if (n > 0)
+      return n;
+  }
+#endif
+  return static_cast<int>(std::thread::hardware_concurrency());
+}
+
 // The thread lanes and one scratch per lane (Options::threads).
 void Remesher::startLanes()
 {
-  // (more threads than the machine has would only spin against each other: at most its hardware
-  // threads, where it tells them)
-  const int hardware = static_cast<int>(std::thread::hardware_concurrency());
+  // (more threads than the process has processors would only spin against each other: at most
+  // those, where the system tells them)
+  const int hardware = usableProcessors();
   int threads = Opt.threads;
   if (threads <= 0)
     threads = std::max(hardware, 1);

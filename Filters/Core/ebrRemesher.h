@@ -195,8 +195,9 @@ struct Options
   /// Threads that certify an operator's bounds together (its new triangles, the input faces it
   /// touches, the crossing test), and over which the collapse passes, the angle pass and the final
   /// relocation spread the decisions of a batch (see Determinism above); 0 or less means the
-  /// machine's hardware threads (1 where it does not tell). A larger number is capped at the machine's hardware
-  /// threads and at MaxThreads: more would only spin against each other. The output mesh, its per-face arrays and every
+  /// processors the process may run on (its CPU affinity on Linux, which an MPI launcher's binding
+  /// narrows; else the hardware threads; 1 where the system does not tell). A larger number is
+  /// capped at those processors and at MaxThreads: more would only spin against each other. The output mesh, its per-face arrays and every
   /// statistic but Stats::threads (and the time) do not depend on it: each bound is computed
   /// alone, whichever thread runs it, and a batch is chosen, decided and kept the same way on any
   /// number of threads.

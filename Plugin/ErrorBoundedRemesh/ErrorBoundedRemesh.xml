@@ -252,9 +252,10 @@
           input triangles it touches, the self-intersection test) and that decide batches of the
           next edges of the simplification and coarsening queues, of the next faces of the angle
           pass and of the next vertices of the final relocation (the batches are the same on any
-          number of threads); 0 (default) means what VTK's SMP tools are set to, or the hardware
-          threads (VTK_SMP_MAX_THREADS where set) under the sequential backend VTK has by default
-          here; a larger number is capped at the machine's hardware threads. The output and its arrays do not
+          number of threads); 0 (default) means what VTK's SMP tools are set to, or the processors
+          the process may run on (VTK_SMP_MAX_THREADS where set) under the sequential backend VTK
+          has by default here; a larger number is capped at those processors (the hardware
+          threads, or fewer where the process is bound to some, as an MPI rank is). The output and its arrays do not
           depend on it (the field data Threads says how many ran). The locator is queried by one
           thread at a time; progress is reported from the calling thread. Range [0, 16].
         </Documentation>

@@ -32,7 +32,8 @@ set_tests_properties(ebr.paraview.properties ebr.paraview.pvpython ebr.paraview.
 
 # pvbatch on 1, 2 and 4 MPI ranks (Open MPI comes with Debian's ParaView): the surface in pieces,
 # one per rank (RedistributeDataSet), remeshed into one watertight surface with the guarantees on
-# the whole input; a closed surface, an open one, three components, and pieces with ghost layers.
+# the whole input; a closed surface, an open one, three components, pieces with ghost layers, and
+# the pieces of a source that makes them itself (seam copies that differ in the last bits).
 # Any warning of the filter fails the test (a ghost cell remeshed twice is one: "duplicate triangle").
 find_program(EBR_MPIEXEC NAMES mpiexec mpirun REQUIRED)
 set(ebr_mpi_tests)
@@ -41,7 +42,7 @@ foreach(ranks 1 2 4)
     list(APPEND ebr_mpi_tests "${case}.${ranks}")
   endforeach()
 endforeach()
-list(APPEND ebr_mpi_tests "closed.2.ghosts" "components.4.ghosts")
+list(APPEND ebr_mpi_tests "closed.2.ghosts" "components.4.ghosts" "source.2" "source.4")
 foreach(t IN LISTS ebr_mpi_tests)
   string(REPLACE "." ";" parts "${t}")
   list(GET parts 0 case)

@@ -3,9 +3,11 @@
     mpiexec -n N pvbatch TestParallelPieces.py PLUGIN.so CASE [--ranks N] [--ghosts]
     pvpython TestParallelPieces.py PLUGIN.so CASE --connect PORT [--ranks N]   (a pvserver on N ranks)
 
-CASE is `closed` (Testing/Data/spot.ply), `open` (Testing/Data/hemisphere.vtp) or `components`
-(genus2.vtp, sphere_uv.vtp and hemisphere.vtp side by side: three components, one open). The
-pipeline is what a ParaView user builds on a parallel server:
+CASE is `closed` (Testing/Data/spot.ply), `open` (Testing/Data/hemisphere.vtp), `components`
+(genus2.vtp, sphere_uv.vtp and hemisphere.vtp side by side: three components, one open) or
+`source` (ParaView's Sphere source, which makes each rank's piece itself: its seam points are
+computed on each side and differ in the last bits). Except for `source`, the pipeline is what a
+ParaView user builds on a parallel server:
     reader -> RedistributeDataSet -> ExtractSurface -> ErrorBoundedRemesh
 so every rank holds a piece of the surface; with --ghosts a GhostCellsGenerator adds two layers of
 ghost cells to each piece. The output of all ranks is fetched and checked against
@@ -36,6 +38,7 @@ from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkCommonTransforms import vtkTransform
 
 THETA = 30.0
+SPHERE = (32, 8)  # the `source` case's resolutions (pole triangles near 11 degrees)
 RELATIVE_BOUND = 0.002
 
 failures = []
@@ -89,6 +92,13 @@ def whole_input(case, workdir):
         w.SetDataModeToBinary()
         w.Write()
         return path, read(path)
+    if case == "source":
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+        sphere = vtkSphereSource()
+        sphere.SetThetaResolution(SPHERE[0])
+        sphere.SetPhiResolution(SPHERE[1])
+        sphere.Update()
+        return None, sphere.GetOutput()
     raise SystemExit("unknown case " + case)
 
 
@@ -226,9 +236,15 @@ if expected_ranks is not None:
 
 workdir = tempfile.mkdtemp(prefix="ebr-parallel-")
 path, whole = whole_input(case, workdir)
-reader = OpenDataFile(path)
-pieces = RedistributeDataSet(Input=reader)
-surface = ExtractSurface(Input=pieces)
+if path is None:
+    from paraview.simple import Sphere, PassArrays
+    reader = Sphere(ThetaResolution=SPHERE[0], PhiResolution=SPHERE[1])
+    pieces = PassArrays(Input=reader)  # (a stage to keep the shape of the pipeline)
+    surface = ExtractSurface(Input=pieces)
+else:
+    reader = OpenDataFile(path)
+    pieces = RedistributeDataSet(Input=reader)
+    surface = ExtractSurface(Input=pieces)
 upstream = surface
 if "--ghosts" in args:
     # a ghost layer on every piece: the filter must not remesh those cells twice
