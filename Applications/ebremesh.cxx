@@ -4,6 +4,7 @@
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
 //            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--no-coarsening]
 //            [--keep-duplicate-points] [--refuse-non-manifold] [--no-input-arrays] [--threads N] [--quiet]
+//            [--feature-angle DEG] [--features-output FILE]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
@@ -64,6 +65,10 @@ const char* Usage =
   "  --threads N              threads that certify the bounds (default 0: VTK's SMP setting,\n"
   "                           the processors this process may run on; the output does not\n"
   "                           depend on it)\n"
+  "  --feature-angle DEG      keep creases: edges whose faces meet at DEG degrees or more, and\n"
+  "                           the boundary; their points stay, corners stay, and the crease\n"
+  "                           lines stay within the bound (default 0: off; 30 to 60 for CAD)\n"
+  "  --features-output FILE   write the output's crease lines (.vtp or .vtk)\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
 
@@ -104,10 +109,12 @@ struct Arguments
   std::string InputPath, OutputPath;
   std::string InputFormat, OutputFormat; ///< the paths' extensions, in lower case
   std::string StatsPath;                 ///< empty: no JSON
+  std::string FeaturesPath;              ///< empty: the crease lines are not written
   double MinAngle = 30.0;
   double MaxErrorPercent = 0.2;
   double MaxErrorAbs = -1.0; ///< negative: not given
   double Threads = 0;
+  double FeatureAngle = 0;
   bool Quiet = false;
   bool Simplify = true;
   bool Coarsen = true;
@@ -124,7 +131,7 @@ struct NumberOption
 };
 const NumberOption NumberOptions[] = { { "--min-angle", &Arguments::MinAngle },
   { "--max-error", &Arguments::MaxErrorPercent }, { "--max-error-abs", &Arguments::MaxErrorAbs },
-  { "--threads", &Arguments::Threads } };
+  { "--threads", &Arguments::Threads }, { "--feature-angle", &Arguments::FeatureAngle } };
 struct FlagOption
 {
   const char* Name;
@@ -177,14 +184,14 @@ std::optional<ExitCode> parseCommandLine(int argc, char* argv[], Arguments& args
     }
     else if (const FlagOption* flag = findOption(FlagOptions, a))
       args.*(flag->Flag) = flag->Value;
-    else if (a == "--stats")
+    else if (a == "--stats" || a == "--features-output")
     {
       if (i + 1 >= argc)
       {
-        std::cerr << "ebremesh: --stats needs a file name\n" << Usage;
+        std::cerr << "ebremesh: " << a << " needs a file name\n" << Usage;
         return UsageError;
       }
-      args.StatsPath = argv[++i];
+      (a == "--stats" ? args.StatsPath : args.FeaturesPath) = argv[++i];
     }
     else if (a.size() > 1 && a[0] == '-' && a[1] == '-')
     {
@@ -211,6 +218,17 @@ std::optional<ExitCode> checkArguments(Arguments& args)
   if (args.MinAngle < 0 || args.MinAngle > 59)
   {
     std::cerr << "ebremesh: --min-angle must lie in [0, 59]\n";
+    return UsageError;
+  }
+  if (!(args.FeatureAngle >= 0 && args.FeatureAngle <= 180))
+  {
+    std::cerr << "ebremesh: --feature-angle must lie in [0, 180]\n";
+    return UsageError;
+  }
+  if (!args.FeaturesPath.empty() && extensionOf(args.FeaturesPath) != "vtp" &&
+    extensionOf(args.FeaturesPath) != "vtk")
+  {
+    std::cerr << "ebremesh: --features-output writes lines: .vtp or .vtk\n";
     return UsageError;
   }
   if (args.MaxErrorAbs < 0 && !(args.MaxErrorPercent > 0))
@@ -291,6 +309,7 @@ void configureFilter(vtkErrorBoundedRemesh* remesh, vtkPolyData* input, const Ar
   remesh->SetRefuseNonManifoldInput(args.RefuseNonManifold);
   remesh->SetPassInputArrays(args.Arrays);
   remesh->SetNumberOfThreads(static_cast<int>(args.Threads));
+  remesh->SetFeatureAngle(args.FeatureAngle);
 }
 
 // Runs the filter and prints its warnings (unless `quiet`) and errors. False where it failed.
@@ -396,6 +415,9 @@ std::vector<StatsItem> statsItems(const Arguments& args, vtkPolyData* input, vtk
     { "threads", fieldValue(output, "Threads") },
     { "non_manifold_edges", fieldValue(output, "NonManifoldEdges") },
     { "non_manifold_points", fieldValue(output, "NonManifoldPoints") },
+    { "feature_angle_deg", args.FeatureAngle },
+    { "feature_edges", fieldValue(output, "FeatureEdges") },
+    { "output_feature_edges", fieldValue(output, "OutputFeatureEdges") },
   };
 }
 
@@ -446,6 +468,9 @@ int main(int argc, char* argv[])
     return Failure;
   vtkPolyData* output = remesh->GetOutput();
   if (!writeSurface(output, args.OutputPath, args.OutputFormat))
+    return Failure;
+  if (!args.FeaturesPath.empty() &&
+    !writeSurface(remesh->GetOutput(1), args.FeaturesPath, extensionOf(args.FeaturesPath)))
     return Failure;
 
   const bool reached = remesh->GetReachedMinimumAngle();

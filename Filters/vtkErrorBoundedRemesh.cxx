@@ -127,6 +127,7 @@ ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surfa
   opt.maxOperations = static_cast<long long>(p.MaximumNumberOfIterations);
   opt.certifyDepth = p.CertificationDepth;
   opt.threads = p.NumberOfThreads > 0 ? p.NumberOfThreads : defaultThreads();
+  opt.featureAngle = p.FeatureAngle;
   return opt;
 }
 
@@ -168,6 +169,7 @@ using namespace ebrvtk;
 //------------------------------------------------------------------------------
 vtkErrorBoundedRemesh::vtkErrorBoundedRemesh()
 {
+  this->SetNumberOfOutputPorts(2); // the surface, and its crease lines (FeatureAngle)
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
@@ -185,7 +187,8 @@ vtkCxxSetObjectMacro(vtkErrorBoundedRemesh, Controller, vtkMultiProcessControlle
 int vtkErrorBoundedRemesh::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    outputVector->GetInformationObject(port)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
 
@@ -195,13 +198,16 @@ int vtkErrorBoundedRemesh::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* creases = vtkPolyData::GetData(outputVector, 1);
+  if (creases)
+    creases->Initialize();
   if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
-    return this->RemeshPieces(input, output);
-  return this->RemeshSurface(input, output);
+    return this->RemeshPieces(input, output, creases);
+  return this->RemeshSurface(input, output, creases);
 }
 
 //------------------------------------------------------------------------------
-int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output)
+int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output, vtkPolyData* creases)
 {
   this->AchievedMinimumAngle = 0;
   this->AchievedMaximumError = 0;
@@ -238,7 +244,7 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
   const CoreProperties properties{ this->MinimumAngle, this->InitialSimplification,
     this->SimplificationAngleGuard, this->AllowFlips, this->RefuseNonManifoldInput, this->Coarsening, this->FinalRelocation,
     this->MaximumNumberOfVertices, this->MaximumNumberOfIterations, this->CertificationDepth,
-    this->NumberOfThreads };
+    this->NumberOfThreads, this->FeatureAngle };
   ebr::Result result;
   bool aborted = false;
   if (!runCore(this, coreOptions(properties, frame.ErrorBound, surface), surface, welded, query,
@@ -246,6 +252,7 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
     return 0;
   // 5. output geometry, and its angles as written
   writeGeometry(result, frame.Centre, output);
+  writeFeatureLines(result, output, creases);
   const OutputAngles angles = measureAngles(this, result, frame.Centre, this->MinimumAngle);
   // 6. per-point and per-cell arrays: the input's, then the filter's own
   if (this->PassInputArrays && aborted)
@@ -254,7 +261,8 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
     carryInputArrays(this, input, output, surface, result, query, aborted);
   writeQualityArrays(angles, result, output);
   // 7. field data: the run summary, and the results of the run
-  writeSummary(this->MinimumAngle, frame.ErrorBound, welded, angles, result.stats, output);
+  writeSummary(this->MinimumAngle, frame.ErrorBound, welded, angles, result.stats,
+    result.featureEdges.size(), output);
   this->AchievedMinimumAngle = angles.Minimum;
   this->AchievedMaximumError = result.stats.maxError;
   this->ReachedMinimumAngle = angles.Below == 0;
@@ -282,6 +290,7 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "CertificationDepth: " << this->CertificationDepth << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "AchievedMinimumAngle: " << this->AchievedMinimumAngle << "\n";
   os << indent << "AchievedMaximumError: " << this->AchievedMaximumError << "\n";
   os << indent << "AbsoluteErrorBound: " << this->AbsoluteErrorBound << "\n";

@@ -85,7 +85,11 @@
  * `OutputVertices`, `WeldedPoints`, the operator counts `SimplificationCollapses`, `Collapses`,
  * `Relocations`, `Splits`, `Flips`, `CoarseningCollapses`, and `FacesBelowMinimumAngle`,
  * `ElapsedSeconds`, `Threads` (how many ran), `NonManifoldEdges` and `NonManifoldPoints` (of the
- * input, kept in the output).
+ * input, kept in the output), `FeatureEdges` and `OutputFeatureEdges` (the creases of the
+ * feature-preserving mode, in the input and in the output).
+ *
+ * Second output (port 1): the crease lines of the feature-preserving mode (FeatureAngle), empty
+ * with the mode off.
  *
  * With PassInputArrays (default on), the input's arrays are carried over: point data is interpolated
  * at each output vertex's closest point on the input (linear on the input triangle there), cell data
@@ -330,6 +334,35 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Feature-preserving mode: edges of the input whose dihedral angle (the angle between the normals
+   * of their two triangles, as vtkFeatureEdges' and vtkPolyDataNormals' FeatureAngle) is at least
+   * this many degrees are creases, and so is the boundary. Crease points never move off their
+   * place; corners (where three or more creases meet, where one ends or turns by more than
+   * FeatureAngle) are never removed. A point inside a crease line may be removed by collapsing it
+   * along the line, and a crease edge may be split at its midpoint, both only where the new crease
+   * segments stay within MaximumHausdorffDistance of the input's crease line they stand for: the
+   * two-sided Hausdorff distance between the input's and the output's crease lines is certified
+   * like the surface's (with the same 0.999 margin). Crease edges are never flipped, so no crease is
+   * lost. The rest of the surface is remeshed around them with the usual guarantees. The second
+   * output port holds the crease lines (one line cell per crease edge, on the surface output's
+   * points), and the field data `FeatureEdges` and `OutputFeatureEdges` count the input's and the
+   * output's crease edges. Where two creases meet at an angle below MinimumAngle that angle stays,
+   * and faces squeezed between creases closer than their length may stay below it (docs/BENCHMARKS.md
+   * has the figures). 0 turns the mode off.
+   *
+   * Default 0 (off). The surface bound alone keeps creases within MaximumHausdorffDistance of their
+   * place but lets them zigzag or round off inside that band, which a CAD user does not want; a
+   * scan, though, has no creases, only noise, and any angle would freeze some of it, with more
+   * faces and worse angles where nothing needs keeping. As the filter cannot tell which kind of
+   * surface it is given, the mode stays off until asked for; for a CAD tessellation set 30 to 60
+   * (45 is where vtkFeatureEdges' and the benchmark's creases are counted). Range [0, 180].
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
   /** Results of the last run. */
   vtkGetMacro(AchievedMinimumAngle, double);
   vtkGetMacro(AchievedMaximumError, double);
@@ -358,10 +391,10 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The serial run: remesh `input` (one whole surface) into `output`, set the results.
-  int RemeshSurface(vtkPolyData* input, vtkPolyData* output);
+  int RemeshSurface(vtkPolyData* input, vtkPolyData* output, vtkPolyData* creases);
   /// The parallel run (vtkErrorBoundedRemeshPieces.cxx): gather `piece` of every process on
   /// process 0, remesh the whole there, share the results. Collective.
-  int RemeshPieces(vtkPolyData* piece, vtkPolyData* output);
+  int RemeshPieces(vtkPolyData* piece, vtkPolyData* output, vtkPolyData* creases);
 
   double MinimumAngle = 30.0;
   double MaximumHausdorffDistance = 0.002;
@@ -378,6 +411,7 @@ protected:
   vtkIdType MaximumNumberOfIterations = 0;
   int CertificationDepth = 24;
   int NumberOfThreads = 0;
+  double FeatureAngle = 0.0;
 
   double AchievedMinimumAngle = 0.0;
   double AchievedMaximumError = 0.0;

@@ -194,6 +194,25 @@ void writeGeometry(const ebr::Result& result, const ebr::Vec3& centre, vtkPolyDa
   output->SetPolys(outCells);
 }
 
+// The second output: the crease lines of the feature-preserving mode, one line cell per crease
+// edge, on the points of the surface output (shared).
+void writeFeatureLines(const ebr::Result& result, vtkPolyData* surface, vtkPolyData* lines)
+{
+  if (!lines)
+    return;
+  lines->Initialize();
+  lines->SetPoints(surface->GetPoints());
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(result.featureEdges.size()),
+    2 * static_cast<vtkIdType>(result.featureEdges.size()));
+  for (const auto& e : result.featureEdges)
+  {
+    const vtkIdType c[2] = { e[0], e[1] };
+    cells->InsertNextCell(2, c);
+  }
+  lines->SetLines(cells);
+}
+
 // The smallest angle of each output triangle, in degrees, and over all of them.
 OutputAngles measureAngles(vtkErrorBoundedRemesh* self, const ebr::Result& result,
   const ebr::Vec3& centre, double minimumAngle)
@@ -241,7 +260,7 @@ const char* const SummaryNames[] = { "MinimumAngleTarget", "HausdorffDistanceBou
   "AchievedMinimumAngle", "AchievedMaximumError", "InputMinimumAngle", "InputVertices",
   "OutputVertices", "WeldedPoints", "SimplificationCollapses", "Collapses", "Relocations", "Splits",
   "Flips", "CoarseningCollapses", "FacesBelowMinimumAngle", "ElapsedSeconds", "Threads", "NonManifoldEdges",
-  "NonManifoldPoints" };
+  "NonManifoldPoints", "FeatureEdges", "OutputFeatureEdges" };
 
 // After an abort, point and cell data are not carried: that is a closest-point query per output
 // point and cell (about 20 ms on genus2's 5k faces, seconds on a million), and the user asked
@@ -381,7 +400,7 @@ void writeQualityArrays(const OutputAngles& angles, const ebr::Result& result, v
 
 // Step 7: the run summary, one field data array of one value for each of SummaryNames.
 void writeSummary(double minimumAngleTarget, double errorBound, vtkIdType welded,
-  const OutputAngles& angles, const ebr::Stats& s, vtkPolyData* output)
+  const OutputAngles& angles, const ebr::Stats& s, size_t featureEdgesOut, vtkPolyData* output)
 {
   const double values[] = { minimumAngleTarget, errorBound, angles.Minimum, s.maxError,
     s.inputMinAngle, static_cast<double>(s.inputVertices), static_cast<double>(s.outputVertices),
@@ -390,7 +409,8 @@ void writeSummary(double minimumAngleTarget, double errorBound, vtkIdType welded
     static_cast<double>(s.splits), static_cast<double>(s.flips),
     static_cast<double>(s.coarseningCollapses), static_cast<double>(angles.Below), s.seconds,
     static_cast<double>(s.threads), static_cast<double>(s.nonManifoldEdges),
-    static_cast<double>(s.nonManifoldVertices) };
+    static_cast<double>(s.nonManifoldVertices), static_cast<double>(s.featureEdges),
+    static_cast<double>(featureEdgesOut) };
   static_assert(
     sizeof(values) / sizeof(values[0]) == sizeof(SummaryNames) / sizeof(SummaryNames[0]),
     "one value per summary name");

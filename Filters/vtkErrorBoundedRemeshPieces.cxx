@@ -185,7 +185,7 @@ void shareResults(vtkMultiProcessController* controller, double* results, int n)
 } // namespace
 
 //------------------------------------------------------------------------------
-int vtkErrorBoundedRemesh::RemeshPieces(vtkPolyData* piece, vtkPolyData* output)
+int vtkErrorBoundedRemesh::RemeshPieces(vtkPolyData* piece, vtkPolyData* output, vtkPolyData* creases)
 {
   vtkMultiProcessController* controller = this->Controller;
   const int rank = controller->GetLocalProcessId();
@@ -230,7 +230,7 @@ int vtkErrorBoundedRemesh::RemeshPieces(vtkPolyData* piece, vtkPolyData* output)
       // setting (member assignment: no Modified(), the next update does not re-execute for it)
       const bool weld = this->WeldDuplicatePoints;
       this->WeldDuplicatePoints = true;
-      const int ok = this->RemeshSurface(whole, output);
+      const int ok = this->RemeshSurface(whole, output, creases);
       this->WeldDuplicatePoints = weld;
       results[0] = ok;
       results[1] = this->AchievedMinimumAngle;

@@ -224,6 +224,7 @@ struct CoreProperties
   vtkIdType MaximumNumberOfIterations;
   int CertificationDepth;
   int NumberOfThreads;
+  double FeatureAngle;
 };
 
 // The core's options: the properties, and the error bound in world units.
@@ -249,6 +250,7 @@ vtkSmartPointer<vtkPolyData> locatorSurface(const Surface& surface);
 
 // ---- 5.-7. the output side (vtkErrorBoundedRemeshOutput.cxx)
 void writeGeometry(const ebr::Result& result, const ebr::Vec3& centre, vtkPolyData* output);
+void writeFeatureLines(const ebr::Result& result, vtkPolyData* surface, vtkPolyData* lines);
 OutputAngles measureAngles(vtkErrorBoundedRemesh* self, const ebr::Result& result,
   const ebr::Vec3& centre, double minimumAngle);
 void warnArraysNotCarriedAfterAbort(vtkErrorBoundedRemesh* self, vtkPolyData* input);
@@ -256,7 +258,7 @@ void carryInputArrays(vtkErrorBoundedRemesh* self, vtkPolyData* input, vtkPolyDa
   const Surface& surface, const ebr::Result& result, const LocatorQuery& query, bool aborted);
 void writeQualityArrays(const OutputAngles& angles, const ebr::Result& result, vtkPolyData* output);
 void writeSummary(double minimumAngleTarget, double errorBound, vtkIdType welded,
-  const OutputAngles& angles, const ebr::Stats& s, vtkPolyData* output);
+  const OutputAngles& angles, const ebr::Stats& s, size_t featureEdgesOut, vtkPolyData* output);
 } // namespace ebrvtk
 
 #endif

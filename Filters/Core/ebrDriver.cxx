@@ -75,6 +75,11 @@ bool Remesher::checkOptions()
     return false;
   }
   Opt.certifyDepth = std::clamp(Opt.certifyDepth, 0, 40);
+  if (!(Opt.featureAngle >= 0 && Opt.featureAngle <= 180))
+  {
+    Res.message = "the feature angle must lie in [0, 180] degrees";
+    return false;
+  }
   return true;
 }
 

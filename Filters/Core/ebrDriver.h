@@ -81,6 +81,7 @@ private:
 
   // ---- phases
   bool setUp();
+  void markFeatures();
   void indexInput();
   void simplify();
   void collapsePass(bool simplifying);
@@ -156,6 +157,8 @@ private:
   Vec3 faceNormal(int f) const;
   double faceMinAngle(int f) const;
   bool checkGeometry(const Proposal& p, double& newMin) const;
+  static double featureLineBound(const Vec3& a, const Vec3& b, const std::vector<Vec3>& line);
+  bool featureCollapseOk(int h) const;
   double oldMinAngle(const Proposal& p) const;
   double ringMinAngle(int v, std::vector<int>& tmp) const; ///< smallest angle of the faces around v
   double ringMinAngle(int v) const { return ringMinAngle(v, TmpFaces); }

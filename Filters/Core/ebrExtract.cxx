@@ -110,6 +110,13 @@ void Remesher::extract()
     double b = boundInputTriangle(t, cands, Inf, tol, wit, 0);
     i2r = std::max(i2r, std::min(b, Certs.inputBound(t)));
   }
+  Res.featureEdges.clear();
+  for (const auto& ab : Remesh.featureEdges())
+  {
+    const int a = map[ab[0]], b = map[ab[1]];
+    Res.featureEdges.push_back({ std::min(a, b), std::max(a, b) });
+  }
+  std::sort(Res.featureEdges.begin(), Res.featureEdges.end());
   Statistics.outputVertices = static_cast<int>(Res.points.size());
   Statistics.outputFaces = static_cast<int>(Res.triangles.size());
   Statistics.outputMinAngle = Res.triangles.empty() ? 0 : omin;

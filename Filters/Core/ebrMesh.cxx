@@ -2,6 +2,7 @@
 #include "ebrMesh.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -141,7 +142,13 @@ bool Mesh::isCollapseOk(int h) const
   const int o = h ^ 1;
   const int v0 = HTo[o], v1 = HTo[h];
   if (VLocked[v0])
-    return false;
+  {
+    // a chain vertex may go along one of its feature edges, joining the two
+    int far;
+    std::vector<Vec3> line;
+    if (!featureChainAfterCollapse(h, far, line))
+      return false;
+  }
   int vl = Invalid, vr = Invalid;
   if (HFace[h] != Invalid)
   {
@@ -206,6 +213,16 @@ void Mesh::collapse(int h)
 {
   const int o = h ^ 1;
   const int v0 = HTo[o], v1 = HTo[h];
+  {
+    int far;
+    std::vector<Vec3> line;
+    if (featureChainAfterCollapse(h, far, line))
+    {
+      Features.erase(vertexPairKey(v0, v1));
+      Features.erase(vertexPairKey(v0, far));
+      setFeatureLine(v1, far, std::move(line));
+    }
+  }
   const int hn = HNext[h], hp = HPrev[h], on = HNext[o], op = HPrev[o];
   const int fh = HFace[h], fo = HFace[o];
 
@@ -273,7 +290,7 @@ void Mesh::removeLoop(int h0)
 // ------------------------------------------------------------------------------------------------
 bool Mesh::isFlipOk(int e) const
 {
-  if (EDeleted[e] || isBoundaryEdge(e) || isGluedEdge(e))
+  if (EDeleted[e] || isBoundaryEdge(e) || isGluedEdge(e) || isFeatureEdge(e))
     return false;
   const int h = 2 * e, o = h ^ 1;
   const int va = HTo[o], vb = HTo[h];
@@ -385,11 +402,130 @@ void Mesh::flip(int e)
   ++FVersion[fb];
 }
 
+void Mesh::markFeatureEdge(int e)
+{
+  const int a = HTo[2 * e], b = HTo[2 * e + 1];
+  setFeatureLine(a, b, { VPos[a], VPos[b] });
+  setLocked(a, true);
+  setLocked(b, true);
+}
+
+void Mesh::setFeatureLine(int a, int b, std::vector<Vec3> line)
+{
+  if (a > b)
+    std::reverse(line.begin(), line.end());
+  Features[vertexPairKey(a, b)] = std::move(line);
+}
+
+std::vector<Vec3> Mesh::featureLine(int a, int b) const
+{
+  auto it = Features.find(vertexPairKey(a, b));
+  if (it == Features.end())
+    return {};
+  std::vector<Vec3> line = it->second;
+  if (a > b)
+    std::reverse(line.begin(), line.end());
+  return line;
+}
+
+// (the mesh does not include the geometry kernels: its own closest point on a segment)
+static Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (!(l2 > 0))
+    return a;
+  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+void Mesh::setChainVertex(int v)
+{
+  if (static_cast<int>(VChain.size()) <= v)
+    VChain.resize(static_cast<size_t>(v) + 1, 0);
+  VChain[v] = 1;
+}
+
+std::vector<std::array<int, 2>> Mesh::featureEdges() const
+{
+  std::vector<std::array<int, 2>> out;
+  out.reserve(Features.size());
+  for (const auto& kv : Features)
+    out.push_back({ static_cast<int>(kv.first >> 32), static_cast<int>(kv.first & 0xffffffffu) });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool Mesh::featureChainAfterCollapse(int h, int& far, std::vector<Vec3>& line) const
+{
+  const int v0 = from(h), v1 = to(h);
+  if (!isChainVertex(v0) || !isFeaturePair(v0, v1))
+    return false;
+  far = Invalid;
+  int g = VOut[v0], s = g;
+  do
+  {
+    const int w = HTo[g];
+    if (w != v1 && isFeaturePair(v0, w))
+    {
+      far = w;
+      break;
+    }
+    g = rotate(g);
+  } while (g != s);
+  if (far == Invalid || isFeaturePair(v1, far))
+    return false;
+  line = featureLine(v1, v0);
+  const std::vector<Vec3> rest = featureLine(v0, far);
+  line.insert(line.end(), rest.begin() + 1, rest.end()); // (v0's anchor once)
+  return true;
+}
+
+void Mesh::featureSplitLines(int e, const Vec3& mid, std::vector<Vec3>& toMid, std::vector<Vec3>& fromMid) const
+{
+  const int a = HTo[2 * e + 1], b = HTo[2 * e];
+  const std::vector<Vec3> line = featureLine(a, b);
+  toMid.clear();
+  fromMid.clear();
+  if (line.empty())
+    return;
+  // m's anchor: the point of the line closest to mid (the first of equals), on its piece `best`
+  size_t best = 0;
+  Vec3 anchor = line.front();
+  double d2 = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    const Vec3 q = closestPointOnSegment(mid, line[i], line[i + 1]);
+    const double qd = (q - mid).squaredNorm();
+    if (qd < d2)
+    {
+      d2 = qd;
+      best = i;
+      anchor = q;
+    }
+  }
+  toMid.assign(line.begin(), line.begin() + static_cast<long>(best) + 1);
+  if (!(toMid.back() == anchor))
+    toMid.push_back(anchor);
+  fromMid.push_back(anchor);
+  fromMid.insert(fromMid.end(), line.begin() + static_cast<long>(best) + 1, line.end());
+  if (fromMid.size() > 1 && fromMid[0] == fromMid[1])
+    fromMid.erase(fromMid.begin());
+}
+
 int Mesh::split(int e, const Vec3& p)
 {
   LastNewFaces.clear();
   const int h0 = 2 * e, o0 = h0 ^ 1;
   const int vb = HTo[h0];
+  const int va = HTo[o0];
+  const bool feature = isFeatureEdge(e);
+  std::vector<Vec3> toMid, fromMid;
+  if (feature)
+  {
+    featureSplitLines(e, p, toMid, fromMid);
+    Features.erase(vertexPairKey(va, vb));
+  }
   const int fh = HFace[h0], fo = HFace[o0];
   const int hn = HNext[h0], hp = HPrev[h0], on = HNext[o0], op = HPrev[o0];
   const int v = newVertex(p, Invalid);
@@ -444,6 +580,13 @@ int Mesh::split(int e, const Vec3& p)
   VOut[v] = (fo == Invalid) ? o0 : t1;
   if (VOut[vb] == o0)
     VOut[vb] = o1;
+  if (feature)
+  {
+    setFeatureLine(va, v, std::move(toMid));
+    setFeatureLine(v, vb, std::move(fromMid));
+    setLocked(v, true);
+    setChainVertex(v);
+  }
   return v;
 }
 
@@ -544,6 +687,14 @@ std::string Mesh::validate() const
         err.str());
   if (liveV != NumV || liveF != NumF || liveE != NumE)
     return (err << "element counts out of date", err.str());
+  for (const auto& ab : featureEdges())
+  {
+    if (ab[0] >= vertexCapacity() || ab[1] >= vertexCapacity() || VDeleted[ab[0]] || VDeleted[ab[1]] ||
+      findHalfedge(ab[0], ab[1]) == Invalid)
+      return (err << "feature edge " << ab[0] << "-" << ab[1] << " is not an edge", err.str());
+    if (!isLocked(ab[0]) || !isLocked(ab[1]))
+      return (err << "feature edge " << ab[0] << "-" << ab[1] << " has an unlocked vertex", err.str());
+  }
   return std::string();
 }
 } // namespace ebr

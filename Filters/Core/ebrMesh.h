@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -178,6 +179,37 @@ public:
   /// True if a face has corners that are copies of a, b and c (all three with copies): glued back,
   /// a new face (a, b, c) would repeat it. isCollapseOk() and isFlipOk() refuse to make one.
   bool gluedFaceExists(int a, int b, int c) const;
+  /**
+   * Feature edges (the creases of the feature-preserving mode) and the input crease line each one
+   * stands for: a polyline of input points from its first vertex's anchor to its second's (a
+   * vertex on the input line is its own anchor). Marking an edge locks its vertices: a feature
+   * vertex never moves, isFlipOk() refuses a feature edge. A *chain* vertex (on exactly two feature
+   * edges, where the line does not turn: setChainVertex()) may be removed by collapsing one of its
+   * feature edges, which joins its two lines (featureChainAfterCollapse()); a corner never is.
+   * split() divides a feature edge and its line (featureSplitLines()); the new vertex is a chain
+   * vertex. Stored by vertex pairs, which only these two operators change.
+   */
+  void markFeatureEdge(int e);
+  bool isFeatureEdge(int e) const { return isFeaturePair(HTo[2 * e], HTo[2 * e + 1]); }
+  bool isFeaturePair(int a, int b) const
+  {
+    return !Features.empty() && Features.count(vertexPairKey(a, b)) != 0;
+  }
+  int numFeatureEdges() const { return static_cast<int>(Features.size()); }
+  /// The feature edges as vertex pairs (smaller id first), sorted.
+  std::vector<std::array<int, 2>> featureEdges() const;
+  /// The input line of feature edge (a, b), from a's anchor to b's.
+  std::vector<Vec3> featureLine(int a, int b) const;
+  void setChainVertex(int v);
+  bool isChainVertex(int v) const { return v < static_cast<int>(VChain.size()) && VChain[v] != 0; }
+  /// For the collapse of h = (v0 -> v1) along a feature edge, v0 a chain vertex: v0's other
+  /// feature neighbour (`far`) and the input line of the edge (v1, far) the collapse makes, from
+  /// v1's anchor. False if h is no such collapse, or (v1, far) is a feature edge already.
+  bool featureChainAfterCollapse(int h, int& far, std::vector<Vec3>& line) const;
+  /// The input lines of the halves (a, m) and (m, b) of feature edge e = (a -> b, its halfedge 2e)
+  /// split at `mid`: m's anchor is the point of the line closest to mid (mid itself where the
+  /// edge lies on its line), where the line is cut in two.
+  void featureSplitLines(int e, const Vec3& mid, std::vector<Vec3>& toMid, std::vector<Vec3>& fromMid) const;
   int faceVersion(int f) const { return FVersion[f]; }
   void touchFace(int f) { ++FVersion[f]; }
 
@@ -263,6 +295,15 @@ private:
   std::vector<int> FHalfedge, FVersion;
   std::vector<uint8_t> FDeleted;
   std::vector<int> LastNewFaces;
+  static uint64_t vertexPairKey(int a, int b)
+  {
+    const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    return (static_cast<uint64_t>(lo) << 32) | hi;
+  }
+  // feature edges by vertexPairKey(), each with its input line from the smaller vertex id's anchor
+  std::unordered_map<uint64_t, std::vector<Vec3>> Features;
+  std::vector<uint8_t> VChain; // chain vertices (isChainVertex()), sized lazily
+  void setFeatureLine(int a, int b, std::vector<Vec3> line); // line from a's anchor
   int NumV = 0, NumF = 0, NumE = 0;
 };
 /// Removes triangles that repeat a vertex index (they have no area); returns how many were removed.

@@ -43,6 +43,36 @@ double Remesher::oldMinAngle(const Proposal& p) const
   return m;
 }
 
+// The crease bound of a feature edge (a, b) standing for the input line `line` (from a's anchor to
+// b's): the two-sided Hausdorff distance between the segment and the line is at most the largest
+// distance of the line's points to the segment and of a and b to their anchors. (The distance to
+// the segment is convex along each piece of the line, so its maximum is at a point of the line;
+// and the closest points of the line, a continuous path from near a to near b, sweep the segment
+// but for its ends, whose distance to the line's ends is at most that of a and b to them.)
+double Remesher::featureLineBound(const Vec3& a, const Vec3& b, const std::vector<Vec3>& line)
+{
+  if (line.empty())
+    return Inf;
+  double d = std::max((a - line.front()).norm(), (b - line.back()).norm());
+  for (size_t i = 1; i + 1 < line.size(); ++i)
+    d = std::max(d, (line[i] - closestOnSegment(line[i], a, b)).norm());
+  return d;
+}
+
+// A collapse along a feature edge joins two lines: the new edge must stay within the bound of the
+// line it stands for (the survivor does not move: it is a feature vertex).
+bool Remesher::featureCollapseOk(int h) const
+{
+  if (!Remesh.isLocked(Remesh.from(h)))
+    return true;
+  int far;
+  std::vector<Vec3> line;
+  if (!Remesh.featureChainAfterCollapse(h, far, line))
+    return false;
+  return featureLineBound(Remesh.position(Remesh.to(h)), Remesh.position(far), line) <=
+    (1.0 - CertificationMargin) * Delta;
+}
+
 // Geometry constraint: no new face is degenerate or flipped against the faces it replaces.
 bool Remesher::checkGeometry(const Proposal& p, double& newMin) const
 {
@@ -184,7 +214,7 @@ bool Remesher::queryCollapse(int h, double alpha, bool simplifying, OpScratch& x
   {
     const int hh = dir == 0 ? h : Mesh::twin(h);
     const int rm = Remesh.from(hh), keep = Remesh.to(hh);
-    if (!Remesh.isCollapseOk(hh))
+    if (!Remesh.isCollapseOk(hh) || !featureCollapseOk(hh))
       continue;
     const Vec3 pk = Remesh.position(keep), pr = Remesh.position(rm);
     const bool brm = rm == va ? ba : bb, bkeep = keep == va ? ba : bb;

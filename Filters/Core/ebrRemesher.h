@@ -185,6 +185,23 @@ struct Options
   /// vertices of faces the angle pass created or changed, so that the surface changes only around
   /// the faces below minAngle. Default true.
   bool finalRelocation = true;
+  /**
+   * Feature-preserving mode: the dihedral angle, in degrees, from which an edge of the input is a
+   * crease (the angle between its two faces' normals, as vtkFeatureEdges' and vtkPolyDataNormals'
+   * FeatureAngle); the boundary counts as a crease too. 0 (default) turns the mode off. In the mode
+   * the creases, and the edges of featureEdges, are feature edges of the mesh (Mesh::markFeatureEdge):
+   * their vertices never move and corners (not on exactly two creases, or where the line turns by
+   * more than featureAngle) are never removed; a vertex inside a line may be collapsed along it,
+   * and a feature edge split at its midpoint, only where each new feature edge stays within delta
+   * of the input line it stands for (featureLineBound(), certified); feature edges never flip. So
+   * the two-sided Hausdorff distance between the input's and the output's crease lines is at most
+   * delta. Result::featureEdges lists the output's crease edges. Range [0, 180].
+   */
+  double featureAngle = 0.0;
+  /// More edges to keep as creases in the feature-preserving mode (input point ids; pairs that are
+  /// not an edge of the input are ignored and counted in Stats::ignoredFeatureEdges). Used whatever
+  /// featureAngle is, 0 included.
+  std::vector<std::array<int, 2>> featureEdges;
   /// Vertex cap for splits; 0 means 4 * (input vertices) + 1000.
   int maxVertices = 0;
   /// Cap on applied operators plus failed attempts of phase 3; 0 means 50 * (input faces) + 10000.
@@ -233,6 +250,8 @@ struct Stats
   int facesBelowMinAngle = 0;
   int seamEdges = 0, reorientedFaces = 0;
   int nonManifoldEdges = 0, nonManifoldVertices = 0; ///< of the input, cut and glued back (refuseNonManifold off)
+  int featureEdges = 0;        ///< input edges kept as creases (Options::featureAngle, featureEdges)
+  int ignoredFeatureEdges = 0; ///< pairs of Options::featureEdges that are no edge of the input
   double seconds = 0;
 };
 
@@ -245,6 +264,9 @@ struct Result
   std::vector<std::array<int, 3>> triangles;
   std::vector<double> faceMinAngle; ///< degrees, per output triangle
   std::vector<double> faceError;    ///< certified max distance of the triangle to the input
+  /// The output's crease edges (indices into points, smaller first, sorted): the input's creases
+  /// divided by the splits. Empty with the feature-preserving mode off.
+  std::vector<std::array<int, 2>> featureEdges;
   Stats stats;
 };
 

@@ -126,6 +126,7 @@ bool Remesher::setUp()
     Res.warnings.push_back(w.str());
   }
   Statistics.reorientedFaces = rep.reorientedFaces;
+  markFeatures();
   {
     bool copies = false;
     for (int v = 0; v < Remesh.vertexCapacity() && !copies; ++v)
@@ -158,6 +159,78 @@ bool Remesher::setUp()
   MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * Statistics.inputVertices + 1000;
   MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;
   return true;
+}
+// The feature-preserving mode (Options::featureAngle, featureEdges): mark the input's creases as
+// feature edges of the mesh (which locks their vertices). Edges at seam or non-manifold copies are
+// kept fixed anyway (locked copies) and are not marked: their splits stay refused.
+void Remesher::markFeatures()
+{
+  if (!(Opt.featureAngle > 0) && Opt.featureEdges.empty())
+    return;
+  auto uncut = [&](int e) {
+    const int a = Remesh.to(2 * e), b = Remesh.to(2 * e + 1);
+    return Remesh.nextCopy(a) == a && Remesh.nextCopy(b) == b;
+  };
+  if (Opt.featureAngle > 0)
+  {
+    const double cosLimit = std::cos(Opt.featureAngle / RadToDeg);
+    for (int e = 0; e < Remesh.edgeCapacity(); ++e)
+    {
+      if (Remesh.isDeletedEdge(e) || !uncut(e))
+        continue;
+      if (Remesh.isBoundaryEdge(e))
+      {
+        Remesh.markFeatureEdge(e);
+        continue;
+      }
+      const Vec3 n1 = faceNormal(Remesh.face(2 * e)), n2 = faceNormal(Remesh.face(2 * e + 1));
+      // (a face without a normal, of no area, makes no crease: its neighbours decide)
+      if (n1.squaredNorm() > 0 && n2.squaredNorm() > 0 && n1.dot(n2) <= cosLimit)
+        Remesh.markFeatureEdge(e);
+    }
+  }
+  if (!Opt.featureEdges.empty())
+  {
+    std::vector<int> vertexOf(InputPoints.size(), Invalid);
+    for (int v = 0; v < Remesh.vertexCapacity(); ++v)
+      if (!Remesh.isDeletedVertex(v) && Remesh.originalVertex(v) >= 0)
+        vertexOf[Remesh.originalVertex(v)] = v;
+    for (const auto& ab : Opt.featureEdges)
+    {
+      const bool inRange = ab[0] >= 0 && ab[1] >= 0 && ab[0] < static_cast<int>(vertexOf.size()) &&
+        ab[1] < static_cast<int>(vertexOf.size());
+      const int h = inRange && vertexOf[ab[0]] != Invalid && vertexOf[ab[1]] != Invalid
+        ? Remesh.findHalfedge(vertexOf[ab[0]], vertexOf[ab[1]])
+        : Invalid;
+      if (h == Invalid || !uncut(Mesh::edge(h)))
+      {
+        ++Statistics.ignoredFeatureEdges;
+        continue;
+      }
+      Remesh.markFeatureEdge(Mesh::edge(h));
+    }
+  }
+  Statistics.featureEdges = Remesh.numFeatureEdges();
+  // Chain vertices: on exactly two feature edges, where the line turns by less than the feature
+  // angle (45 degrees for lines given only by featureEdges). The others are corners: where three or
+  // more creases meet, where one ends, or where it turns sharply. Corners never move or go.
+  std::vector<std::vector<int>> around(Remesh.vertexCapacity());
+  for (const auto& ab : Remesh.featureEdges())
+  {
+    around[ab[0]].push_back(ab[1]);
+    around[ab[1]].push_back(ab[0]);
+  }
+  const double turnCos = std::cos((Opt.featureAngle > 0 ? Opt.featureAngle : 45.0) / RadToDeg);
+  for (int v = 0; v < Remesh.vertexCapacity(); ++v)
+  {
+    if (around[v].size() != 2)
+      continue;
+    const Vec3 in = Remesh.position(v) - Remesh.position(around[v][0]);
+    const Vec3 out = Remesh.position(around[v][1]) - Remesh.position(v);
+    const double l = in.norm() * out.norm();
+    if (l > 0 && in.dot(out) >= turnCos * l)
+      Remesh.setChainVertex(v);
+  }
 }
 } // namespace detail
 } // namespace ebr

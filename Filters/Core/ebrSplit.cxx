@@ -38,8 +38,10 @@ bool Remesher::splitLongestSide(int f, double alpha)
     h = hg;
   }
   const int e = Mesh::edge(h);
-  if (Remesh.isBoundaryEdge(e) && Remesh.isLocked(Remesh.from(h)) && Remesh.isLocked(Remesh.to(h)))
+  if (Remesh.isBoundaryEdge(e) && Remesh.isLocked(Remesh.from(h)) && Remesh.isLocked(Remesh.to(h)) &&
+    !Remesh.isFeatureEdge(e))
     return false; // a seam edge: its copy on the other side would not follow
+  // (a feature edge splits at its midpoint, which stays on the feature line: Mesh::split())
   if (Remesh.isGluedEdge(e))
     return false; // a non-manifold edge: its other sheets would not follow
   if (Remesh.numVertices() >= MaxV)
@@ -84,6 +86,17 @@ bool Remesher::splitLongestSide(int f, double alpha)
       Statistics.hitPrecisionLimit = true;
       return false;
     }
+  }
+  if (Remesh.isFeatureEdge(e))
+  {
+    // the halves of a feature edge stand for the two parts of its line: both within the bound
+    std::vector<Vec3> toMid, fromMid;
+    Remesh.featureSplitLines(e, mid, toMid, fromMid);
+    const double limit = (1.0 - CertificationMargin) * Delta;
+    const int fa = Remesh.to(2 * e + 1), fb = Remesh.to(2 * e);
+    if (featureLineBound(Remesh.position(fa), mid, toMid) > limit ||
+      featureLineBound(mid, Remesh.position(fb), fromMid) > limit)
+      return false;
   }
   const int fh = Remesh.face(2 * e), fo = Remesh.face(2 * e + 1);
   // Two faces with the same apex (a closed two-face "pillow"): the split would join v to the apex twice.

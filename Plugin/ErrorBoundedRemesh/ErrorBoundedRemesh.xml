@@ -261,6 +261,23 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="FeatureAngle"
+                            label="Feature Angle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="180.0"/>
+        <Documentation>
+          Feature-preserving mode: edges whose two triangles meet at a dihedral angle of at least
+          this many degrees are creases, and so is the boundary. Crease points never move off their
+          place and corners are never removed; a crease changes only by removing a point inside it
+          or splitting one of its edges, where the new crease segments stay within Maximum Hausdorff
+          Distance of the input's crease (certified). The second output port holds the crease lines.
+          0 turns the mode off. Default 0 (off: a scan has no creases, only noise that any angle would
+          freeze); for CAD tessellations set 30 to 60. Range [0, 180].
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- Results of the last run (read-only). The same values are in the output's field data. -->
       <DoubleVectorProperty name="AchievedMinimumAngle"
                             command="GetAchievedMinimumAngle"
@@ -297,6 +314,8 @@
         </Documentation>
       </IntVectorProperty>
 
+      <OutputPort name="Remeshed Surface" index="0"/>
+      <OutputPort name="Creases" index="1"/>
       <Hints>
         <ShowInMenu category="Mesh Processing"/>
       </Hints>

@@ -16,6 +16,12 @@ add_test(NAME ebr.packaging.python.build
 set_tests_properties(ebr.packaging.python.build PROPERTIES
   ENVIRONMENT "PYTHONPATH=${ebr_build_site}" TIMEOUT 300)
 
+# the feature-preserving mode: creases within the bound, corners kept, angles, on generated boxes
+add_test(NAME ebr.packaging.python.features
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestFeatures.py" "${ebr_src}/Testing/Data" --seeds 4)
+set_tests_properties(ebr.packaging.python.features PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_build_site}" TIMEOUT 300)
+
 # the ParaView XML mirrors the header, and the wrapped class has the header's defaults and clamps
 add_test(NAME ebr.packaging.xml_matches_header
   COMMAND "${Python3_EXECUTABLE}" "${ebr_src}/Plugin/Testing/TestPropertiesMatchHeader.py"
@@ -76,7 +82,7 @@ set_tests_properties(ebr.packaging.example.remesh_report PROPERTIES
 if(EBR_SANITIZE)
   execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
     OUTPUT_VARIABLE ebr_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set_property(TEST ebr.packaging.python.build ebr.packaging.xml_matches_header
+  set_property(TEST ebr.packaging.python.build ebr.packaging.python.features ebr.packaging.xml_matches_header
     ebr.packaging.python.install ebr.packaging.example.remesh_report
     APPEND PROPERTY ENVIRONMENT_MODIFICATION
     "LD_PRELOAD=set:${ebr_asan_runtime}" "ASAN_OPTIONS=string_append::detect_leaks=0")
