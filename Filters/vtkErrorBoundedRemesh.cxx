@@ -225,7 +225,10 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
   if (!convertInput(this, input, this->MinimumAngle, this->SimplificationAngleGuard, surface))
     return 0;
   // 2. clean: weld duplicate points, drop triangles that repeat a point or a triangle
+  // (progress events between the steps: on a large input each takes a good part of a second)
+  this->UpdateProgress(0.0);
   const vtkIdType welded = cleanSurface(this, this->WeldDuplicatePoints, surface);
+  this->UpdateProgress(0.0);
   if (surface.Tris.empty())
   {
     // empty input: empty output, no error
@@ -238,6 +241,7 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
         this, this->MaximumHausdorffDistance, this->HausdorffDistanceMode, surface, frame))
     return 0;
   this->AbsoluteErrorBound = frame.ErrorBound;
+  this->UpdateProgress(0.0);
   const vtkSmartPointer<vtkPolyData> triangles = locatorSurface(surface);
   LocatorQuery query(triangles, 4.0 * frame.ErrorBound);
   // 4. run the core
@@ -253,12 +257,15 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
   // 5. output geometry, and its angles as written
   writeGeometry(result, frame.Centre, output);
   writeFeatureLines(result, output, creases);
+  this->UpdateProgress(1.0);
   const OutputAngles angles = measureAngles(this, result, frame.Centre, this->MinimumAngle);
+  this->UpdateProgress(1.0);
   // 6. per-point and per-cell arrays: the input's, then the filter's own
   if (this->PassInputArrays && aborted)
     warnArraysNotCarriedAfterAbort(this, input);
   if (this->PassInputArrays)
     carryInputArrays(this, input, output, surface, result, query, aborted);
+  this->UpdateProgress(1.0);
   writeQualityArrays(angles, result, output);
   // 7. field data: the run summary, and the results of the run
   writeSummary(this->MinimumAngle, frame.ErrorBound, welded, angles, result.stats,

@@ -30,8 +30,12 @@ void Remesher::anglePass()
     ~Marking() { Flag = false; }
   } marking(MarkChanges);
   Grid.rebuild(Remesh);
+  if (!reportProgress(0.0)) // (the rebuild and the count take a tenth of a second on a large mesh)
+    return;
   // (the splits' room below the input's contacts: none to count where the input has none)
   RemeshContacts = CountedContacts = InputContacts.Meets > 0 ? countContacts() : Contacts();
+  if (!reportProgress(0.0))
+    return;
   for (int f = 0; f < Remesh.faceCapacity(); ++f)
     pushFace(f);
   const double initial = std::max<double>(1.0, static_cast<double>(FaceHeap.size()));

@@ -38,16 +38,18 @@ bool Remesher::run()
     simplify();
   }
   tracePhase("simplify");
+  // (each phase begins with work of its own before its first progress report, a tenth of a
+  // second on a large mesh: an abort is asked for first)
+  setProgressRange(0.4, 0.85);
+  reportProgress(0.0);
   std::unique_ptr<StartOfAnglePass> start;
   if (!Aborted)
     start = snapshotStart();
-  if (!Aborted)
-  {
-    setProgressRange(0.4, 0.85);
+  if (!Aborted && reportProgress(0.0))
     anglePass();
-  }
   tracePhase("angle");
-  if (!Aborted)
+  setProgressRange(0.85, 1.0);
+  if (!Aborted && reportProgress(0.0))
     finishingPasses(0.85, 1.0);
   tracePhase("final");
   extract();

@@ -66,6 +66,7 @@ void Remesher::extract()
       return true;
     });
   }
+  reportProgress(1.0); // (a progress event on a large mesh; an abort now skips the tightening below)
   for (size_t k = 0; k < live.size(); ++k)
   {
     const int f = live[k];
@@ -86,8 +87,11 @@ void Remesher::extract()
   double i2r = 0;
   std::vector<Cand> cands;
   std::vector<int> wit;
-  std::vector<int> order(InputTris.size());
-  for (size_t t = 0; t < InputTris.size(); ++t)
+  std::vector<int> order(Aborted ? 0 : InputTris.size());
+  if (Aborted) // (the certificates as they stand; no sort of a million bounds after an abort)
+    for (size_t t = 0; t < InputTris.size(); ++t)
+      i2r = std::max(i2r, Certs.inputBound(static_cast<int>(t)));
+  for (size_t t = 0; t < order.size(); ++t)
     order[t] = static_cast<int>(t);
   std::sort(order.begin(), order.end(),
     [&](int a, int b) { return Certs.inputBound(a) > Certs.inputBound(b) || (Certs.inputBound(a) == Certs.inputBound(b) && a < b); });

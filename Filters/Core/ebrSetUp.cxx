@@ -100,6 +100,9 @@ bool Remesher::setUp()
     Res.message = rep.message;
     return false;
   }
+  // (the set-up of a large input takes seconds: report now and then, as the passes do; an abort
+  // here is seen by them, and the output is then the surface as built)
+  reportProgress(0.0);
   if (rep.degenerateFaces > 0)
   {
     Res.message = "input triangles repeat a vertex; call dropRepeatedVertexFaces() first";
@@ -154,7 +157,9 @@ bool Remesher::setUp()
   for (auto& x : DecideScratch)
     x.fit(Remesh.faceCapacity(), Remesh.vertexCapacity(), nt);
   Grid.rebuild(Remesh);
+  reportProgress(0.0);
   InputContacts = countContacts();
+  reportProgress(0.0);
   Statistics.inputMinAngle = nt > 0 ? meshMinAngle() : 0;
   MaxV = Opt.maxVertices > 0 ? Opt.maxVertices : 4 * Statistics.inputVertices + 1000;
   MaxOps = Opt.maxOperations > 0 ? Opt.maxOperations : 50LL * nt + 10000;
