@@ -2,9 +2,10 @@
 //
 // The file checks of ebremesh (ebremeshFileCheck.h). PLY: the header parsed, the body walked row by
 // row the way vtkPLY reads it, every count checked against what the file holds. STL: the binary
-// triangle count against the file's size.
+// triangle count against the file's size. Legacy VTK before 5.1: the cell sections walked.
 #include "ebremeshFileCheck.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
@@ -401,6 +402,159 @@ std::string checkStlFile(const std::string& path)
   if (84 + 50 * count > size)
     return "its header counts " + std::to_string(count) + " triangles, but the file holds only " +
       std::to_string((size - 84) / 50);
+  return std::string();
+}
+
+namespace
+{
+// The legacy file's next line from `pos` (without its newline); false at the end.
+bool nextLine(const std::string& data, size_t& pos, std::string& line)
+{
+  if (pos >= data.size())
+    return false;
+  const size_t end = data.find('\n', pos);
+  line = data.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+  if (!line.empty() && line.back() == '\r')
+    line.pop_back();
+  pos = end == std::string::npos ? data.size() : end + 1;
+  return true;
+}
+
+// Bytes of one value of a legacy data type; 0 for a type this check does not know.
+int legacyTypeSize(const std::string& t)
+{
+  if (t == "float" || t == "int" || t == "unsigned_int" || t == "vtktypeint32" || t == "vtktypeuint32")
+    return 4;
+  if (t == "double" || t == "long" || t == "unsigned_long" || t == "vtktypeint64" || t == "vtktypeuint64" ||
+    t == "vtkIdType")
+    return 8;
+  if (t == "short" || t == "unsigned_short")
+    return 2;
+  if (t == "char" || t == "unsigned_char" || t == "bit")
+    return 1;
+  return 0;
+}
+
+// The next whitespace-separated word from `pos`; false at the end.
+bool nextWord(const std::string& data, size_t& pos, std::string& word)
+{
+  while (pos < data.size() && std::isspace(static_cast<unsigned char>(data[pos])))
+    ++pos;
+  if (pos >= data.size())
+    return false;
+  const size_t start = pos;
+  while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])))
+    ++pos;
+  word = data.substr(start, pos - start);
+  return true;
+}
+} // namespace
+
+std::string checkLegacyVtkFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "it cannot be opened";
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t pos = 0;
+  std::string line;
+  // the header: "# vtk DataFile Version X.Y", a title, ASCII or BINARY, DATASET POLYDATA;
+  // anything else is the reader's to refuse
+  if (!nextLine(data, pos, line) || line.rfind("# vtk DataFile Version ", 0) != 0)
+    return std::string();
+  const double version = std::atof(line.c_str() + 23);
+  if (version >= 5.1)
+    return std::string(); // (OFFSETS and CONNECTIVITY arrays: the filter checks them)
+  std::string title, mode;
+  if (!nextLine(data, pos, title) || !nextLine(data, pos, mode))
+    return std::string();
+  const bool binary = mode.rfind("BINARY", 0) == 0;
+  if (!binary && mode.rfind("ASCII", 0) != 0)
+    return std::string();
+  std::string word;
+  if (!nextWord(data, pos, word) || word != "DATASET" || !nextWord(data, pos, word) || word != "POLYDATA")
+    return std::string();
+  nextLine(data, pos, line);
+  // the sections up to the first that is not points, metadata or cells
+  while (nextLine(data, pos, line))
+  {
+    std::istringstream ls(line);
+    std::string key;
+    if (!(ls >> key))
+      continue;
+    if (key == "METADATA")
+    {
+      while (nextLine(data, pos, line) && !line.empty())
+        ;
+      continue;
+    }
+    long long n = -1, size = -1;
+    std::string type;
+    if (key == "POINTS")
+    {
+      if (!(ls >> n >> type) || n < 0 || legacyTypeSize(type) == 0)
+        return std::string();
+      if (binary)
+      {
+        const long long bytes = 3 * n * legacyTypeSize(type);
+        if (bytes > static_cast<long long>(data.size() - pos))
+          return std::string(); // (short: the reader warns)
+        pos += static_cast<size_t>(bytes);
+      }
+      else
+        for (long long k = 0; k < 3 * n; ++k)
+          if (!nextWord(data, pos, word))
+            return std::string();
+      continue;
+    }
+    if (key != "VERTICES" && key != "LINES" && key != "POLYGONS" && key != "TRIANGLE_STRIPS")
+      return std::string();
+    // A cell section of the legacy layout: `size` integers, each cell its point count then its
+    // point ids. VTK 9.2's import walks them without a bound: a count that runs past `size`, or
+    // `size` integers the file does not hold, makes it read past its buffer.
+    if (!(ls >> n >> size) || n < 0 || size < 0)
+      return key + " has no valid cell and integer counts";
+    std::vector<long long> v;
+    if (binary)
+    {
+      if (4 * size > static_cast<long long>(data.size() - pos))
+        return key + " announces " + std::to_string(size) + " integers, more than the file holds";
+      v.resize(static_cast<size_t>(size));
+      for (long long k = 0; k < size; ++k)
+      {
+        const auto* b = reinterpret_cast<const unsigned char*>(data.data() + pos + 4 * k);
+        v[static_cast<size_t>(k)] = static_cast<int32_t>(
+          static_cast<uint32_t>(b[0]) << 24 | static_cast<uint32_t>(b[1]) << 16 | static_cast<uint32_t>(b[2]) << 8 | b[3]);
+      }
+      pos += static_cast<size_t>(4 * size);
+    }
+    else
+    {
+      if (size > static_cast<long long>(data.size() - pos))
+        return key + " announces " + std::to_string(size) + " integers, more than the file holds";
+      v.resize(static_cast<size_t>(size));
+      for (long long k = 0; k < size; ++k)
+      {
+        char* end = nullptr;
+        if (!nextWord(data, pos, word))
+          return key + " ends before its " + std::to_string(size) + " integers";
+        v[static_cast<size_t>(k)] = std::strtoll(word.c_str(), &end, 10);
+        if (!end || *end != '\0')
+          return key + " holds a value that is not an integer";
+      }
+    }
+    long long cells = 0;
+    for (long long k = 0; k < size; ++cells)
+    {
+      const long long count = v[static_cast<size_t>(k)];
+      if (count < 0 || count > size - k - 1)
+        return key + ": cell " + std::to_string(cells) + " counts " + std::to_string(count) +
+          " points, past the section's end";
+      k += 1 + count;
+    }
+    if (cells != n)
+      return key + " announces " + std::to_string(n) + " cells but holds " + std::to_string(cells);
+  }
   return std::string();
 }
 } // namespace ebremesh

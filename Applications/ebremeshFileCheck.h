@@ -38,6 +38,15 @@ std::string checkPlyFile(const std::string& path);
 /// of the surface read as if it were all of it. Empty when the file is fine (or ASCII), else what
 /// is wrong with it.
 std::string checkStlFile(const std::string& path);
+
+/// Legacy .vtk files older than version 5.1 store each cell section (VERTICES, LINES, POLYGONS,
+/// TRIANGLE_STRIPS) as counts and ids in one list, which VTK 9.2's vtkCellArray::ImportLegacyFormat
+/// walks without a bound: a count running past the section, or a section the file does not hold,
+/// makes it read past its buffer (found by the file fuzzer). This walks the header, the points
+/// and the cell sections the way the reader will and checks every count. Empty when the file
+/// can be handed to the reader (also for what it does not recognise: the reader's to refuse),
+/// else what is wrong with it.
+std::string checkLegacyVtkFile(const std::string& path);
 } // namespace ebremesh
 
 #endif

@@ -157,7 +157,15 @@ vtkPolyData* readSurface(
   if (format == "vtp")
     reader = fileReader<vtkXMLPolyDataReader>(path);
   else if (format == "vtk")
+  {
+    const std::string problem = ebremesh::checkLegacyVtkFile(path);
+    if (!problem.empty())
+    {
+      std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
+      return nullptr;
+    }
     reader = fileReader<vtkPolyDataReader>(path);
+  }
   else if (format == "ply")
   {
     // (VTK's PLY reader trusts the header: a file that lies about its counts crashes it)
