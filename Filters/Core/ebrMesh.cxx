@@ -170,6 +170,11 @@ bool Mesh::isCollapseOk(int h) const
   const bool be = isBoundaryEdge(h >> 1);
   if (b0 && b1 && !be)
     return false;
+  // An interior survivor becomes a boundary vertex. Where it has copies (a non-manifold point, or
+  // a seam), the glued surface's boundary would then reach a point other sheets share: on a fin
+  // standing on a fan, a face under the fin vanished and two boundary loops became one (fuzzer).
+  if (b0 && !b1 && VCopy[v1] != v1)
+    return false;
   if (be)
   {
     int bh = HFace[h] == Invalid ? h : o;
