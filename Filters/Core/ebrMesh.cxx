@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ebrMesh.h"
+#include "ebrGeometry.h" // closestOnSegment
 
 #include <algorithm>
 #include <limits>
@@ -433,17 +434,6 @@ std::vector<Vec3> Mesh::featureLine(int a, int b) const
   return line;
 }
 
-// (the mesh does not include the geometry kernels: its own closest point on a segment)
-static Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
-{
-  const Vec3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  if (!(l2 > 0))
-    return a;
-  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
-  return a + t * ab;
-}
-
 void Mesh::setChainVertex(int v)
 {
   if (static_cast<int>(VChain.size()) <= v)
@@ -500,7 +490,7 @@ void Mesh::featureSplitLines(int e, const Vec3& mid, std::vector<Vec3>& toMid, s
   double d2 = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < line.size(); ++i)
   {
-    const Vec3 q = closestPointOnSegment(mid, line[i], line[i + 1]);
+    const Vec3 q = closestOnSegment(mid, line[i], line[i + 1]);
     const double qd = (q - mid).squaredNorm();
     if (qd < d2)
     {

@@ -140,25 +140,33 @@ def as_lines(points, edges):
     return pd
 
 
+def distance_to(target):
+    """A function giving the distance of a point to the cells of `target` (a locator on it)."""
+    loc = vtkStaticCellLocator()
+    loc.SetDataSet(target)
+    loc.BuildLocator()
+    cell, cp = vtkGenericCell(), [0.0, 0.0, 0.0]
+    cid, sub, d2 = reference(0), reference(0), reference(0.0)
+
+    def distance(x):
+        loc.FindClosestPoint(x, cp, cell, cid, sub, d2)
+        return math.sqrt(float(d2))
+    return distance
+
+
 def max_distance(points, edges, target, step):
     """Largest distance of samples every `step` along `edges` to the cells of `target`."""
     if not edges:
         return 0.0
     if target.GetNumberOfCells() == 0:
         return math.inf
-    loc = vtkStaticCellLocator()
-    loc.SetDataSet(target)
-    loc.BuildLocator()
-    cell, cp = vtkGenericCell(), [0.0, 0.0, 0.0]
-    cid, sub, d2 = reference(0), reference(0), reference(0.0)
+    distance = distance_to(target)
     worst = 0.0
     for a, b in edges:
         p, q = points[a], points[b]
         n = max(1, int(math.ceil(math.dist(p, q) / step)))
         for k in range(n + 1):
-            x = [p[i] + k / n * (q[i] - p[i]) for i in range(3)]
-            loc.FindClosestPoint(x, cp, cell, cid, sub, d2)
-            worst = max(worst, math.sqrt(float(d2)))
+            worst = max(worst, distance([p[i] + k / n * (q[i] - p[i]) for i in range(3)]))
     return worst
 
 
@@ -175,22 +183,12 @@ def min_angle(points, tris):
 
 
 def surface_samples_distance(points, tris, target):
-    tri_pd = vtkPolyData()
-    pts = vtkPoints()
-    for p in points:
-        pts.InsertNextPoint(p)
-    tri_pd.SetPoints(pts)
-    loc = vtkStaticCellLocator()
-    loc.SetDataSet(target)
-    loc.BuildLocator()
-    cell, cp = vtkGenericCell(), [0.0, 0.0, 0.0]
-    cid, sub, d2 = reference(0), reference(0), reference(0.0)
+    """Largest distance of the corners, edge midpoints and centroid of each triangle to `target`."""
+    distance = distance_to(target)
     worst = 0.0
     for t in tris:
         for w in ((1, 0, 0), (0, 1, 0), (0, 0, 1), (.5, .5, 0), (0, .5, .5), (.5, 0, .5), (1 / 3, 1 / 3, 1 / 3)):
-            x = [sum(w[j] * points[t[j]][k] for j in range(3)) for k in range(3)]
-            loc.FindClosestPoint(x, cp, cell, cid, sub, d2)
-            worst = max(worst, math.sqrt(float(d2)))
+            worst = max(worst, distance([sum(w[j] * points[t[j]][k] for j in range(3)) for k in range(3)]))
     return worst
 
 
