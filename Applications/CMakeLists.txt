@@ -1,4 +1,4 @@
-add_executable(ebremesh ebremesh.cxx ebremeshIO.cxx ebremeshFileCheck.cxx)
+add_executable(ebremesh ebremesh.cxx ebremeshIO.cxx ebremeshFileCheck.cxx ebremeshLegacyVtkCheck.cxx)
 target_link_libraries(ebremesh PRIVATE ErrorBoundedRemesh::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
 install(TARGETS ebremesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

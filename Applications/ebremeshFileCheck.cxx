@@ -2,12 +2,15 @@
 //
 // The file checks of ebremesh (ebremeshFileCheck.h). PLY: the header parsed, the body walked row by
 // row the way vtkPLY reads it, every count checked against what the file holds. STL: the binary
-// triangle count against the file's size. Legacy VTK before 5.1: the cell sections walked.
+// triangle count against the file's size. OBJ: every index against what the file holds. (Legacy VTK:
+// ebremeshLegacyVtkCheck.cxx.)
 #include "ebremeshFileCheck.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -407,154 +410,151 @@ std::string checkStlFile(const std::string& path)
 
 namespace
 {
-// The legacy file's next line from `pos` (without its newline); false at the end.
-bool nextLine(const std::string& data, size_t& pos, std::string& line)
+// vtkOBJReader (VTK 9.2) reads lines with fgets into this many bytes; a longer line is its error.
+constexpr size_t ObjMaxLine = 1024 * 256 - 1;
+// usemtl's name goes with sscanf("%s") into a buffer of this many bytes.
+constexpr size_t ObjMaxMaterialName = 99;
+
+struct ObjLine
 {
-  if (pos >= data.size())
-    return false;
-  const size_t end = data.find('\n', pos);
-  line = data.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-  if (!line.empty() && line.back() == '\r')
-    line.pop_back();
-  pos = end == std::string::npos ? data.size() : end + 1;
-  return true;
+  std::string Command, Rest; // the first word; what follows it (after one separating character)
+};
+
+ObjLine splitObjLine(const std::string& line)
+{
+  size_t i = 0;
+  while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
+    ++i;
+  const size_t start = i;
+  while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])))
+    ++i;
+  ObjLine l;
+  l.Command = line.substr(start, i - start);
+  l.Rest = i < line.size() ? line.substr(i + 1) : std::string();
+  return l;
 }
 
-// Bytes of one value of a legacy data type; 0 for a type this check does not know.
-int legacyTypeSize(const std::string& t)
+bool materialNameFits(const std::string& rest)
 {
-  if (t == "float" || t == "int" || t == "unsigned_int" || t == "vtktypeint32" || t == "vtktypeuint32")
-    return 4;
-  if (t == "double" || t == "long" || t == "unsigned_long" || t == "vtktypeint64" || t == "vtktypeuint64" ||
-    t == "vtkIdType")
-    return 8;
-  if (t == "short" || t == "unsigned_short")
-    return 2;
-  if (t == "char" || t == "unsigned_char" || t == "bit")
-    return 1;
-  return 0;
-}
-
-// The next whitespace-separated word from `pos`; false at the end.
-bool nextWord(const std::string& data, size_t& pos, std::string& word)
-{
-  while (pos < data.size() && std::isspace(static_cast<unsigned char>(data[pos])))
-    ++pos;
-  if (pos >= data.size())
-    return false;
-  const size_t start = pos;
-  while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])))
-    ++pos;
-  word = data.substr(start, pos - start);
-  return true;
+  size_t i = 0;
+  while (i < rest.size() && std::isspace(static_cast<unsigned char>(rest[i])))
+    ++i;
+  size_t n = 0;
+  while (i + n < rest.size() && !std::isspace(static_cast<unsigned char>(rest[i + n])))
+    ++n;
+  return n <= ObjMaxMaterialName;
 }
 } // namespace
 
-std::string checkLegacyVtkFile(const std::string& path)
+std::string checkObjFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return "it cannot be opened";
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t pos = 0;
-  std::string line;
-  // the header: "# vtk DataFile Version X.Y", a title, ASCII or BINARY, DATASET POLYDATA;
-  // anything else is the reader's to refuse
-  if (!nextLine(data, pos, line) || line.rfind("# vtk DataFile Version ", 0) != 0)
-    return std::string();
-  const double version = std::atof(line.c_str() + 23);
-  if (version >= 5.1)
-    return std::string(); // (OFFSETS and CONNECTIVITY arrays: the filter checks them)
-  std::string title, mode;
-  if (!nextLine(data, pos, title) || !nextLine(data, pos, mode))
-    return std::string();
-  const bool binary = mode.rfind("BINARY", 0) == 0;
-  if (!binary && mode.rfind("ASCII", 0) != 0)
-    return std::string();
-  std::string word;
-  if (!nextWord(data, pos, word) || word != "DATASET" || !nextWord(data, pos, word) || word != "POLYDATA")
-    return std::string();
-  nextLine(data, pos, line);
-  // the sections up to the first that is not points, metadata or cells
-  while (nextLine(data, pos, line))
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (data.find('\0') != std::string::npos)
+    return "it holds a NUL byte: it is not a text file";
+  std::vector<std::string> lines;
+  for (size_t pos = 0; pos < data.size();)
   {
-    std::istringstream ls(line);
-    std::string key;
-    if (!(ls >> key))
-      continue;
-    if (key == "METADATA")
-    {
-      while (nextLine(data, pos, line) && !line.empty())
-        ;
-      continue;
-    }
-    long long n = -1, size = -1;
-    std::string type;
-    if (key == "POINTS")
-    {
-      if (!(ls >> n >> type) || n < 0 || legacyTypeSize(type) == 0)
-        return std::string();
-      if (binary)
-      {
-        const long long bytes = 3 * n * legacyTypeSize(type);
-        if (bytes > static_cast<long long>(data.size() - pos))
-          return std::string(); // (short: the reader warns)
-        pos += static_cast<size_t>(bytes);
-      }
-      else
-        for (long long k = 0; k < 3 * n; ++k)
-          if (!nextWord(data, pos, word))
-            return std::string();
-      continue;
-    }
-    if (key != "VERTICES" && key != "LINES" && key != "POLYGONS" && key != "TRIANGLE_STRIPS")
-      return std::string();
-    // A cell section of the legacy layout: `size` integers, each cell its point count then its
-    // point ids. VTK 9.2's import walks them without a bound: a count that runs past `size`, or
-    // `size` integers the file does not hold, makes it read past its buffer.
-    if (!(ls >> n >> size) || n < 0 || size < 0)
-      return key + " has no valid cell and integer counts";
-    std::vector<long long> v;
-    if (binary)
-    {
-      if (4 * size > static_cast<long long>(data.size() - pos))
-        return key + " announces " + std::to_string(size) + " integers, more than the file holds";
-      v.resize(static_cast<size_t>(size));
-      for (long long k = 0; k < size; ++k)
-      {
-        const auto* b = reinterpret_cast<const unsigned char*>(data.data() + pos + 4 * k);
-        v[static_cast<size_t>(k)] = static_cast<int32_t>(
-          static_cast<uint32_t>(b[0]) << 24 | static_cast<uint32_t>(b[1]) << 16 | static_cast<uint32_t>(b[2]) << 8 | b[3]);
-      }
-      pos += static_cast<size_t>(4 * size);
-    }
-    else
-    {
-      if (size > static_cast<long long>(data.size() - pos))
-        return key + " announces " + std::to_string(size) + " integers, more than the file holds";
-      v.resize(static_cast<size_t>(size));
-      for (long long k = 0; k < size; ++k)
-      {
-        char* end = nullptr;
-        if (!nextWord(data, pos, word))
-          return key + " ends before its " + std::to_string(size) + " integers";
-        v[static_cast<size_t>(k)] = std::strtoll(word.c_str(), &end, 10);
-        if (!end || *end != '\0')
-          return key + " holds a value that is not an integer";
-      }
-    }
-    long long cells = 0;
-    for (long long k = 0; k < size; ++cells)
-    {
-      const long long count = v[static_cast<size_t>(k)];
-      if (count < 0 || count > size - k - 1)
-        return key + ": cell " + std::to_string(cells) + " counts " + std::to_string(count) +
-          " points, past the section's end";
-      k += 1 + count;
-    }
-    if (cells != n)
-      return key + " announces " + std::to_string(n) + " cells but holds " + std::to_string(cells);
+    size_t end = data.find('\n', pos);
+    end = end == std::string::npos ? data.size() : end + 1;
+    if (end - pos > ObjMaxLine)
+      return "line " + std::to_string(lines.size() + 1) + " is longer than the reader's " +
+        std::to_string(ObjMaxLine + 1) + " bytes";
+    lines.push_back(data.substr(pos, end - pos));
+    pos = end;
   }
+  // the reader's first pass: the texture coordinates it will index, and the material names
+  long long texCoords = 0;
+  for (size_t k = 0; k < lines.size(); ++k)
+  {
+    const ObjLine l = splitObjLine(lines[k]);
+    if (l.Command == "vt")
+      ++texCoords;
+    else if (l.Command == "usemtl" && !materialNameFits(l.Rest))
+      return "line " + std::to_string(k + 1) + ": a material name longer than the reader's " +
+        std::to_string(ObjMaxMaterialName) + " characters";
+  }
+  // the second pass: every index of a face, line or point element, 1-based or (negative) relative
+  // to what came before, must name a vertex, texture coordinate or normal the file holds. The
+  // reader indexes texture coordinates as it reads the face, the rest when it builds its output.
+  long long vertices = 0, normals = 0, seenTexCoords = 0;
+  long long maxVertex = -1, minVertex = 0, maxNormal = -1, minNormal = 0;
+  for (size_t k = 0; k < lines.size(); ++k)
+  {
+    const ObjLine l = splitObjLine(lines[k]);
+    const std::string at = "line " + std::to_string(k + 1);
+    if (l.Command == "v")
+      ++vertices;
+    else if (l.Command == "vn")
+      ++normals;
+    else if (l.Command == "vt")
+      ++seenTexCoords;
+    else if (l.Command == "f" || l.Command == "l" || l.Command == "p")
+    {
+      std::string rest = l.Rest;
+      size_t i = 0;
+      while (true)
+      {
+        while (i < rest.size() && std::isspace(static_cast<unsigned char>(rest[i])))
+          ++i;
+        if (i >= rest.size())
+          break;
+        const char* p = rest.c_str() + i;
+        int v = 0, t = 0, n = 0;
+        bool hasT = false, hasN = false;
+        if (l.Command == "f" && std::sscanf(p, "%d/%d/%d", &v, &t, &n) == 3)
+          hasT = hasN = true;
+        else if (l.Command == "f" && std::sscanf(p, "%d//%d", &v, &n) == 2)
+          hasN = true;
+        else if (l.Command == "f" && std::sscanf(p, "%d/%d", &v, &t) == 2)
+          hasT = true;
+        else if (l.Command == "l" && std::sscanf(p, "%d/%d", &v, &t) == 2)
+          ;
+        else if (std::sscanf(p, "%d", &v) == 1)
+          ;
+        else if (std::strcmp(p, "\\\n") == 0)
+        {
+          // a backslash continuation: the next line is more of this element
+          if (++k >= lines.size())
+            return std::string(); // (the reader's error)
+          rest = lines[k];
+          i = 0;
+          continue;
+        }
+        else
+          return std::string(); // (the reader's error: it builds nothing)
+        const long long vAbs = v < 0 ? vertices + v : static_cast<long long>(v) - 1;
+        maxVertex = std::max(maxVertex, vAbs);
+        minVertex = std::min(minVertex, vAbs);
+        if (hasT)
+        {
+          const long long tAbs = t < 0 ? seenTexCoords + t : static_cast<long long>(t) - 1;
+          if (tAbs < 0 || tAbs >= texCoords)
+            return at + ": texture coordinate " + std::to_string(t) + " does not exist (" +
+              std::to_string(texCoords) + " in the file)";
+        }
+        if (hasN)
+        {
+          const long long nAbs = n < 0 ? normals + n : static_cast<long long>(n) - 1;
+          maxNormal = std::max(maxNormal, nAbs);
+          minNormal = std::min(minNormal, nAbs);
+        }
+        while (i < rest.size() && !std::isspace(static_cast<unsigned char>(rest[i])))
+          ++i;
+      }
+    }
+    else if (l.Command == "usemtl" && !materialNameFits(l.Rest))
+      return at + ": a material name longer than the reader's " + std::to_string(ObjMaxMaterialName) + " characters";
+  }
+  if (minVertex < 0 || maxVertex >= vertices)
+    return "an element names vertex " + std::to_string((minVertex < 0 ? minVertex : maxVertex) + 1) +
+      " (counted from 1), but the file holds " + std::to_string(vertices);
+  if (minNormal < 0 || maxNormal >= normals)
+    return "an element names normal " + std::to_string((minNormal < 0 ? minNormal : maxNormal) + 1) +
+      " (counted from 1), but the file holds " + std::to_string(normals);
   return std::string();
 }
+
 } // namespace ebremesh

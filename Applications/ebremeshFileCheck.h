@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file ebremeshFileCheck.h
- * @brief What ebremesh checks in a PLY or STL file before VTK's reader sees it.
+ * @brief What ebremesh checks in a PLY, STL, OBJ or legacy VTK file before VTK's reader sees it.
  *
  * vtkPLYReader (VTK 9.2) trusts the header: a header without end_header, or a body shorter than the
  * header's element counts say, makes it assert (ASCII) or read past its buffers and corrupt the
@@ -39,13 +39,24 @@ std::string checkPlyFile(const std::string& path);
 /// is wrong with it.
 std::string checkStlFile(const std::string& path);
 
-/// Legacy .vtk files older than version 5.1 store each cell section (VERTICES, LINES, POLYGONS,
-/// TRIANGLE_STRIPS) as counts and ids in one list, which VTK 9.2's vtkCellArray::ImportLegacyFormat
-/// walks without a bound: a count running past the section, or a section the file does not hold,
-/// makes it read past its buffer (found by the file fuzzer). This walks the header, the points
-/// and the cell sections the way the reader will and checks every count. Empty when the file
-/// can be handed to the reader (also for what it does not recognise: the reader's to refuse),
-/// else what is wrong with it.
+/// OBJ: vtkOBJReader (VTK 9.2) does not check the indices of its elements: a face's texture
+/// coordinate index past the file's `vt` lines reads past its list while the file is read, a
+/// vertex or normal index past the file's makes the output index nothing or read past its arrays,
+/// a `usemtl` name of more than 99 characters overruns a fixed buffer. This walks the file as the
+/// reader does (its fgets lines, its sscanf patterns per element, backslash continuations) and
+/// checks every index. Empty when the file is fine (or malformed in a way the reader itself
+/// refuses), else what is wrong with it.
+std::string checkObjFile(const std::string& path);
+
+/// Legacy .vtk polydata files. VTK 9.2's reader trusts them: in the old layout (major version
+/// below 5, or a version line that does not parse, which it takes as 0) each cell section is one
+/// list of counts and ids that vtkCellArray::ImportLegacyFormat walks without a bound; counts of
+/// points or values are allocated before they are read; an INFORMATION count past its keys, or 256
+/// spaces after an array, make it loop (all found by the file fuzzer). This walks the whole file the
+/// way the reader's tokenizer does (ebremeshLegacyVtkCheck.cxx) and checks every count against what
+/// the file holds; what it cannot follow byte for byte (a `variant` array, an unknown INFORMATION
+/// key) is refused too. Empty when the file can be handed to the reader (also for what is not a
+/// polydata file: the reader's to refuse), else what is wrong with it.
 std::string checkLegacyVtkFile(const std::string& path);
 } // namespace ebremesh
 

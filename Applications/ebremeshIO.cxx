@@ -182,6 +182,11 @@ vtkPolyData* readSurface(
     std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
     return nullptr;
   }
+  else if (format == "obj" && !(why = ebremesh::checkObjFile(path)).empty())
+  {
+    std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
+    return nullptr;
+  }
   else if (!(reader = geometryIO(format, path, nullptr, why)))
   {
     std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";

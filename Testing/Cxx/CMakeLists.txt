@@ -46,11 +46,13 @@ add_test(NAME cli.ebremesh COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/TestEbremesh.cmake)
 set_tests_properties(cli.ebremesh PROPERTIES LABELS "cli" TIMEOUT 600)
 
-# ---- ebremesh's PLY pre-check against broken files, with VTK's reader on what it accepts -----------
-add_executable(TestFileCheck TestFileCheck.cxx ${PROJECT_SOURCE_DIR}/Applications/ebremeshFileCheck.cxx)
+# ---- ebremesh's PLY and legacy VTK pre-checks against broken files, VTK's readers on what they accept
+add_executable(TestFileCheck TestFileCheck.cxx ${PROJECT_SOURCE_DIR}/Applications/ebremeshFileCheck.cxx
+  ${PROJECT_SOURCE_DIR}/Applications/ebremeshLegacyVtkCheck.cxx)
 target_include_directories(TestFileCheck PRIVATE ${PROJECT_SOURCE_DIR}/Applications)
 target_compile_definitions(TestFileCheck PRIVATE "EBR_TEST_DATA_DIR=\"${ebr_data}\"")
-target_link_libraries(TestFileCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
+target_link_libraries(TestFileCheck PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOPLY VTK::IOLegacy
+  VTK::IOGeometry)
 add_test(NAME cli.filecheck COMMAND TestFileCheck WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.filecheck PROPERTIES LABELS "cli" TIMEOUT 600)
 

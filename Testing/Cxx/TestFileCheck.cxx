@@ -1,14 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// ebremesh's file checks (Applications/ebremeshFileCheck.h) against broken files. PLY: lying headers,
-// truncation at every part of the file, random bytes. Every file the check accepts is then read by
-// vtkPLYReader in this process, so a file that would crash the reader crashes this test; every
-// valid file must be accepted.
+// ebremesh's file checks (Applications/ebremeshFileCheck.h) against broken files. PLY and legacy VTK:
+// lying headers, truncation at every part of the file, random bytes. Every file the check accepts
+// is then read by VTK's reader in this process, so a file that would crash or hang the reader
+// fails this test; every valid file must be accepted.
 #include "TestHarness.h"
 
 #include "ebremeshFileCheck.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataReader.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkStringArray.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 
@@ -189,6 +201,238 @@ TEST_CASE(ShortBinaryStlIsRefused)
   solid.replace(0, 5, "solid");
   CHECK(check(solid).empty());
   std::remove(Scratch.c_str());
+}
+
+namespace
+{
+const std::string LegacyScratch = "ebr_vtkcheck_case.vtk";
+
+// A small surface as VTK's legacy writer writes it: points with a METADATA block (the points'
+// L2 norm range, asked for before writing), field data with a numeric and a string array, named
+// components on a point array, polygons and lines, in the given version (42 or 51) and mode.
+std::string legacyFile(int version, bool binary)
+{
+  vtkNew<vtkPolyData> pd;
+  vtkNew<vtkPoints> pts;
+  for (int k = 0; k < 6; ++k)
+    pts->InsertNextPoint(k % 3, k / 3, 0.25 * k);
+  double range[2];
+  pts->GetData()->GetRange(range, -1);
+  pd->SetPoints(pts);
+  vtkNew<vtkCellArray> polys, lines;
+  const vtkIdType tris[4][3] = { { 0, 1, 4 }, { 0, 4, 3 }, { 1, 2, 5 }, { 1, 5, 4 } };
+  for (const auto& t : tris)
+    polys->InsertNextCell(3, t);
+  const vtkIdType seg[2] = { 0, 2 };
+  lines->InsertNextCell(2, seg);
+  pd->SetPolys(polys);
+  pd->SetLines(lines);
+  vtkNew<vtkDoubleArray> when;
+  when->SetName("TimeValue");
+  when->InsertNextValue(1.5);
+  vtkNew<vtkStringArray> label;
+  label->SetName("label with space");
+  label->InsertNextValue("scan 3");
+  label->InsertNextValue("");
+  pd->GetFieldData()->AddArray(when);
+  pd->GetFieldData()->AddArray(label);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("n");
+  normals->SetNumberOfComponents(2);
+  normals->SetComponentName(0, "first");
+  normals->SetComponentName(1, "second one");
+  for (int k = 0; k < 6; ++k)
+    normals->InsertNextTuple2(k, -k);
+  pd->GetPointData()->AddArray(normals);
+  vtkNew<vtkIntArray> id;
+  id->SetName("id");
+  for (int k = 0; k < 5; ++k)
+    id->InsertNextValue(k);
+  pd->GetCellData()->AddArray(id);
+  vtkNew<vtkPolyDataWriter> w;
+  w->SetInputData(pd);
+  w->SetFileVersion(version);
+  if (binary)
+    w->SetFileTypeToBinary();
+  w->SetFileName(LegacyScratch.c_str());
+  w->Write();
+  return readAll(LegacyScratch);
+}
+
+// Checks the bytes as a legacy file; where accepted, vtkPolyDataReader reads them.
+bool checkAndReadLegacy(const std::string& bytes, std::string* problem = nullptr)
+{
+  std::ofstream(LegacyScratch, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const std::string why = ebremesh::checkLegacyVtkFile(LegacyScratch);
+  if (problem)
+    *problem = why;
+  if (why.empty())
+  {
+    vtkNew<vtkPolyDataReader> r;
+    r->SetFileName(LegacyScratch.c_str());
+    r->Update();
+  }
+  return why.empty();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to)
+{
+  const size_t at = s.find(from);
+  if (at != std::string::npos)
+    s.replace(at, from.size(), to);
+  return s;
+}
+} // namespace
+
+TEST_CASE(ValidLegacyFilesAreAccepted)
+{
+  for (int version : { 42, 51 })
+    for (bool binary : { false, true })
+    {
+      const std::string file = legacyFile(version, binary);
+      const std::string what = "version " + std::to_string(version) + (binary ? " binary" : " ASCII");
+      CHECK_MSG(file.find("METADATA") != std::string::npos && file.find("FIELD") != std::string::npos,
+        what + ": the writer wrote no METADATA or FIELD section; the case tests less than it says");
+      std::string problem;
+      CHECK_MSG(checkAndReadLegacy(file, &problem), what + ": " + problem);
+      // the reader's own leniency: lower-case keywords, CRLF line ends in ASCII
+      if (!binary)
+      {
+        std::string crlf;
+        for (char c : file)
+          crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+        CHECK_MSG(checkAndReadLegacy(crlf, &problem), what + " CRLF: " + problem);
+        CHECK_MSG(checkAndReadLegacy(replaced(replaced(file, "POLYGONS", "polygons"), "POINTS", "Points"), &problem),
+          what + " lower case: " + problem);
+      }
+    }
+}
+
+TEST_CASE(LyingLegacyFilesAreRefused)
+{
+  const std::string head = "# vtk DataFile Version 4.2\ntitle\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  CHECK(checkAndReadLegacy(head + "POLYGONS 1 4\n3 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 1 4\n9 0 1 2\n"));     // a count past the section
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 1 4\n-1 0 1 2\n"));    // a negative count
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 1 40\n3 0 1 2\n"));    // more integers than the file
+  CHECK(!checkAndReadLegacy(head + "polygonsX 1 4\n3 0 1\n"));      // the reader's prefix match
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 2 4\n3 0 1 2\n"));     // fewer cells than announced
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 1 4\n3 0 1 2x\n"));    // partly a number
+  CHECK(!checkAndReadLegacy(head + "POLYGONS 1 99999999999999999999\n"));
+  // a version that does not parse is version 0 to the reader: the old cell layout
+  CHECK(!checkAndReadLegacy(replaced(head, "4.2", "521") + "POLYGONS 1 4\n9 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(replaced(head, "ASCII", "ascii") + "POLYGONS 1 4\n9 0 1 2\n"));
+  // a FIELD section before the cells is walked, not a place to stop checking
+  CHECK(checkAndReadLegacy(replaced(head, "POINTS", "FIELD f 1\nw 1 2 float\n1 2\nPOINTS") + "POLYGONS 1 4\n3 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(replaced(head, "POINTS", "FIELD f 1\nw 1 2 float\n1 2\nPOINTS") + "POLYGONS 1 4\n9 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(replaced(head, "POINTS", "FIELD f 1\nw 1 2 quaternion\n1 2\nPOINTS") + "POLYGONS 1 4\n3 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(replaced(head, "POINTS 3", "POINTS 30000000000")));
+  // METADATA: an INFORMATION count past its keys makes VTK 9.2's reader loop
+  const std::string meta = "METADATA\nINFORMATION 2\nNAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2 0 1.4\n\n";
+  CHECK(checkAndReadLegacy(head + replaced(meta, "INFORMATION 2", "INFORMATION 1") + "POLYGONS 1 4\n3 0 1 2\n"));
+  CHECK(!checkAndReadLegacy(head + meta + "POLYGONS 1 4\n3 0 1 2\n"));
+  // after an array, 256 spaces without a line end make the reader's blank-line skip spin
+  CHECK(!checkAndReadLegacy(head + std::string(300, ' ') + "POLYGONS 1 4\n3 0 1 2\n"));
+  CHECK(checkAndReadLegacy(head + std::string(100, ' ') + "\nPOLYGONS 1 4\n3 0 1 2\n"));
+}
+
+TEST_CASE(BrokenLegacyFilesNeverCrashTheReader)
+{
+  std::mt19937 rng(2027);
+  const char* words[] = { "POLYGONS 1 4\n", "FIELD f 1\n", "METADATA\n", "INFORMATION 3\n", "\n\n", "LINES 0 0\n",
+    "4.2", "BINARY", "vtkIdType", "string", " 2147483647 ", " -1 " };
+  for (int version : { 42, 51 })
+    for (bool binary : { false, true })
+    {
+      const std::string full = legacyFile(version, binary);
+      int accepted = 0;
+      for (size_t cut = 0; cut < full.size(); cut += 1 + full.size() / 300)
+        checkAndReadLegacy(full.substr(0, cut));
+      for (int k = 0; k < 400; ++k)
+      {
+        std::string bytes = full;
+        const int edits = 1 + static_cast<int>(rng() % 6);
+        for (int e = 0; e < edits; ++e)
+        {
+          const size_t at = rng() % bytes.size();
+          if (rng() % 3 == 0)
+            bytes.insert(at, words[rng() % (sizeof(words) / sizeof(words[0]))]);
+          else
+            bytes[at] = static_cast<char>(rng() & 0xff);
+        }
+        accepted += checkAndReadLegacy(bytes) ? 1 : 0;
+      }
+      CHECK(accepted < 400);
+    }
+  std::remove(LegacyScratch.c_str());
+}
+
+namespace
+{
+// Checks the bytes as an OBJ file; where accepted, vtkOBJReader reads them.
+bool checkAndReadObj(const std::string& bytes, std::string* problem = nullptr)
+{
+  const std::string path = "ebr_objcheck_case.obj";
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const std::string why = ebremesh::checkObjFile(path);
+  if (problem)
+    *problem = why;
+  if (why.empty())
+  {
+    vtkNew<vtkOBJReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+  }
+  std::remove(path.c_str());
+  return why.empty();
+}
+
+// Two triangles with texture coordinates and normals that differ from the vertices' numbering
+// (the reader's path that duplicates vertices), a material, a continued face and relative indices.
+const std::string ObjFile = "# a test\nmtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                            "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nvn 0 0 -1\nusemtl skin\n"
+                            "f 1/3/2 2/2/1 3/1/1\nf -4//-1 \\\n-2//2 -1//1\nl 1/1 3\np 2\n";
+} // namespace
+
+TEST_CASE(ObjIndicesAreChecked)
+{
+  std::string problem;
+  CHECK_MSG(checkAndReadObj(ObjFile, &problem), problem);
+  CHECK_MSG(checkAndReadObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", &problem), problem);
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  CHECK(!checkAndReadObj(tri + "f 1/4 2 3\n"));     // a texture coordinate without vt (the fuzzer's file)
+  CHECK(!checkAndReadObj(tri + "vt 0 0\nf 1/1 2/2 3/1\n"));
+  CHECK(!checkAndReadObj(tri + "vt 0 0\nf 1/-2 2/1 3/1\n"));
+  CHECK(!checkAndReadObj(tri + "vn 0 0 1\nf 1//1 2//2 3//1\n"));
+  CHECK(!checkAndReadObj(tri + "f 1 2 4\n"));       // a vertex past the file's
+  CHECK(!checkAndReadObj(tri + "f 0 1 2\n"));
+  CHECK(!checkAndReadObj(tri + "f -4 -2 -1\n"));
+  CHECK(!checkAndReadObj(tri + "l 1 7\n"));
+  CHECK(!checkAndReadObj(tri + "usemtl " + std::string(150, 'm') + "\nf 1 2 3\n"));
+  CHECK(!checkAndReadObj(tri + "f 1 2 3\n" + std::string("v 0 0\0 0\n", 9)));
+  CHECK(checkAndReadObj(tri + "usemtl " + std::string(99, 'm') + "\nf 1 2 3\n"));
+}
+
+TEST_CASE(BrokenObjFilesNeverCrashTheReader)
+{
+  std::mt19937 rng(2028);
+  const char* words[] = { "f ", "/", "//", "-", "9", "vt 1 1\n", "vn 0 0 1\n", "\\\n", "usemtl x\n", "\n" };
+  int accepted = 0;
+  for (int k = 0; k < 1500; ++k)
+  {
+    std::string bytes = ObjFile;
+    const int edits = 1 + static_cast<int>(rng() % 5);
+    for (int e = 0; e < edits; ++e)
+    {
+      const size_t at = rng() % bytes.size();
+      if (rng() % 2 == 0)
+        bytes.insert(at, words[rng() % (sizeof(words) / sizeof(words[0]))]);
+      else
+        bytes[at] = "0123456789/- \nfvtl"[rng() % 19];
+    }
+    accepted += checkAndReadObj(bytes) ? 1 : 0;
+  }
+  CHECK(accepted > 0 && accepted < 1500);
 }
 
 int main(int argc, char* argv[])

@@ -31,7 +31,8 @@ endif()
 # libFuzzer target ebr_fuzz_files, its own code and the tool's reading instrumented (VTK's readers
 # are not: a crash in them is found, a silent overread there is not).
 set(ebr_file_fuzz_sources FuzzFiles.cxx "${PROJECT_SOURCE_DIR}/Applications/ebremeshIO.cxx"
-  "${PROJECT_SOURCE_DIR}/Applications/ebremeshFileCheck.cxx")
+  "${PROJECT_SOURCE_DIR}/Applications/ebremeshFileCheck.cxx"
+  "${PROJECT_SOURCE_DIR}/Applications/ebremeshLegacyVtkCheck.cxx")
 file(RELATIVE_PATH ebr_fuzz_to_libdir "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
 function(ebr_file_fuzz_target name)
   add_executable(${name} ${ARGN})

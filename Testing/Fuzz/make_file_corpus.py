@@ -9,7 +9,7 @@ import os
 import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkStringArray
 from vtkmodules.vtkFiltersSources import vtkPlatonicSolidSource
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
@@ -53,4 +53,17 @@ emit("octahedron_binary.ply", 2, vtkPLYWriter, lambda w: w.SetFileTypeToBinary()
 emit("octahedron_ascii.stl", 3, vtkSTLWriter, lambda w: w.SetFileTypeToASCII())
 emit("octahedron_binary.stl", 3, vtkSTLWriter, lambda w: w.SetFileTypeToBinary())
 emit("octahedron.obj", 4, vtkOBJWriter)
+# legacy files of the old cell layout (before 5.1), with what the reader's walk must follow before
+# the cells: a FIELD section with a string array, and the points' METADATA (their cached L2 norm range)
+when = vtkFloatArray()
+when.SetName("TimeValue")
+when.InsertNextValue(1.5)
+label = vtkStringArray()
+label.SetName("label")
+label.InsertNextValue("scan 3")
+pd.GetFieldData().AddArray(when)
+pd.GetFieldData().AddArray(label)
+pd.GetPoints().GetData().GetRange(-1)
+emit("octahedron_ascii_v42.vtk", 1, vtkPolyDataWriter, lambda w: (w.SetFileTypeToASCII(), w.SetFileVersion(42)))
+emit("octahedron_binary_v42.vtk", 1, vtkPolyDataWriter, lambda w: (w.SetFileTypeToBinary(), w.SetFileVersion(42)))
 sys.exit(0)
