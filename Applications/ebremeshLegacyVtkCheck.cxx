@@ -181,8 +181,18 @@ private:
     return true;
   }
 
+  // A word as the reader compares it: a C string, up to its first NUL byte.
+  bool name(std::string& w)
+  {
+    if (!word(w))
+      return false;
+    w.resize(std::min(w.size(), w.find('\0')));
+    return true;
+  }
+
   // vtkDataReader::ReadLine: up to the newline (at most 255 characters kept, the rest of a longer
-  // line skipped), one trailing carriage return dropped; false at the end of the file.
+  // line skipped), as a C string (up to its first NUL byte: a line that starts with one is empty),
+  // one trailing carriage return dropped; false at the end of the file.
   bool line(std::string& l)
   {
     if (Pos >= Data.size())
@@ -191,6 +201,7 @@ private:
     if (end == std::string::npos)
       end = Data.size();
     l.assign(Data, Pos, std::min(end - Pos, LineLimit));
+    l.resize(std::min(l.size(), l.find('\0')));
     if (!l.empty() && l.back() == '\r')
       l.pop_back();
     Pos = end < Data.size() ? end + 1 : end;
@@ -398,16 +409,16 @@ std::string LegacyWalk::field()
 {
   std::string name, arrayName, type;
   long long arrays = 0;
-  if (!word(name) || !count(arrays) || arrays > INT_MAX)
+  if (!this->name(name) || !count(arrays) || arrays > INT_MAX)
     return "a FIELD section without a name and an array count";
   for (long long k = 0; k < arrays; ++k)
   {
-    if (!word(arrayName))
+    if (!this->name(arrayName))
       return "the FIELD section ends before its " + std::to_string(arrays) + " arrays";
     if (arrayName == "NULL_ARRAY")
       continue;
     long long components = 0, tuples = 0;
-    if (!count(components) || !count(tuples) || !word(type))
+    if (!count(components) || !count(tuples) || !this->name(type))
       return "the FIELD array '" + arrayName.substr(0, 40) + "' has no valid sizes and type";
     const std::string problem = array("the FIELD array '" + arrayName.substr(0, 40) + "'", type, tuples, components);
     if (!problem.empty())
@@ -482,12 +493,12 @@ std::string LegacyWalk::cells(const std::string& what)
   if (offsets < 1)
     return std::string(); // (the reader reads no arrays)
   std::string w, type;
-  if (!word(w) || lower(w) != "offsets" || !word(type))
+  if (!name(w) || lower(w) != "offsets" || !name(type))
     return what + " has no OFFSETS array";
   std::string problem = array(what + " OFFSETS", type, offsets, 1);
   if (!problem.empty())
     return problem;
-  if (!word(w) || lower(w) != "connectivity" || !word(type))
+  if (!name(w) || lower(w) != "connectivity" || !name(type))
     return what + " has no CONNECTIVITY array";
   return array(what + " CONNECTIVITY", type, connectivity, 1);
 }
@@ -501,16 +512,16 @@ std::string LegacyWalk::run()
   int minor = 0;
   if (std::sscanf(l.c_str() + 22, "%d.%d", &Major, &minor) != 2)
     Major = 0;
-  if (!line(l) || !word(w))
+  if (!line(l) || !name(w))
     return std::string();
   w = lower(w);
   if (startsWith(w, "binary"))
     Binary = true;
   else if (!startsWith(w, "ascii"))
     return std::string();
-  if (!word(w) || !startsWith(lower(w), "dataset") || !word(w) || !startsWith(lower(w), "polydata"))
+  if (!name(w) || !startsWith(lower(w), "dataset") || !name(w) || !startsWith(lower(w), "polydata"))
     return std::string();
-  while (word(w))
+  while (name(w))
   {
     w = lower(w);
     std::string problem;
@@ -520,7 +531,7 @@ std::string LegacyWalk::run()
     {
       long long n = 0;
       std::string type;
-      if (!count(n) || !word(type))
+      if (!count(n) || !name(type))
         return "POINTS has no valid count and type";
       problem = array("POINTS", type, n, 3);
     }

@@ -331,6 +331,10 @@ TEST_CASE(LyingLegacyFilesAreRefused)
   const std::string meta = "METADATA\nINFORMATION 2\nNAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2 0 1.4\n\n";
   CHECK(checkAndReadLegacy(head + replaced(meta, "INFORMATION 2", "INFORMATION 1") + "POLYGONS 1 4\n3 0 1 2\n"));
   CHECK(!checkAndReadLegacy(head + meta + "POLYGONS 1 4\n3 0 1 2\n"));
+  // the reader's lines are C strings: one that starts with a NUL byte is empty and ends a METADATA
+  // block (the fuzzer's file: what followed was then read as sections)
+  const std::string nul("\0\0x\n", 4);
+  CHECK(!checkAndReadLegacy(head + "METADATA\nINFORMATION 0\n" + nul + "POLYGONS 1 4\n9 0 1 2\n\n"));
   // after an array, 256 spaces without a line end make the reader's blank-line skip spin
   CHECK(!checkAndReadLegacy(head + std::string(300, ' ') + "POLYGONS 1 4\n3 0 1 2\n"));
   CHECK(checkAndReadLegacy(head + std::string(100, ' ') + "\nPOLYGONS 1 4\n3 0 1 2\n"));
