@@ -4,7 +4,7 @@
 //   ebremesh INPUT OUTPUT [--min-angle DEG] [--max-error PERCENT_OF_BBOX_DIAGONAL]
 //            [--max-error-abs DIST] [--stats FILE.json] [--no-simplification] [--no-coarsening]
 //            [--keep-duplicate-points] [--refuse-non-manifold] [--no-input-arrays] [--threads N] [--quiet]
-//            [--feature-angle DEG] [--features-output FILE]
+//            [--feature-angle DEG] [--creases-from-lines] [--features-output FILE]
 //
 // Reads and writes .vtp, .vtk, .ply, .stl and .obj by extension. Exit codes: 0 success, 1 failure
 // (unreadable input, invalid mesh, write error), 2 usage error.
@@ -68,6 +68,8 @@ const char* Usage =
   "  --feature-angle DEG      keep creases: edges whose faces meet at DEG degrees or more, and\n"
   "                           the boundary; their points stay, corners stay, and the crease\n"
   "                           lines stay within the bound (default 0: off; 30 to 60 for CAD)\n"
+  "  --creases-from-lines     the input's line cells mark creases (kept as with --feature-angle,\n"
+  "                           alone or with it) instead of being dropped\n"
   "  --features-output FILE   write the output's crease lines (.vtp or .vtk)\n"
   "  --quiet                  print nothing but errors\n"
   "  --help                   this text\n";
@@ -121,6 +123,7 @@ struct Arguments
   bool Weld = true;
   bool RefuseNonManifold = false;
   bool Arrays = true;
+  bool CreasesFromLines = false;
 };
 
 // The options followed by a number, and the flags, with what they set.
@@ -143,7 +146,8 @@ const FlagOption FlagOptions[] = { { "--quiet", &Arguments::Quiet, true },
   { "--no-coarsening", &Arguments::Coarsen, false },
   { "--keep-duplicate-points", &Arguments::Weld, false },
   { "--refuse-non-manifold", &Arguments::RefuseNonManifold, true },
-  { "--no-input-arrays", &Arguments::Arrays, false } };
+  { "--no-input-arrays", &Arguments::Arrays, false },
+  { "--creases-from-lines", &Arguments::CreasesFromLines, true } };
 
 template <class Option, size_t N>
 const Option* findOption(const Option (&options)[N], const std::string& name)
@@ -310,6 +314,7 @@ void configureFilter(vtkErrorBoundedRemesh* remesh, vtkPolyData* input, const Ar
   remesh->SetPassInputArrays(args.Arrays);
   remesh->SetNumberOfThreads(static_cast<int>(args.Threads));
   remesh->SetFeatureAngle(args.FeatureAngle);
+  remesh->SetCreasesFromInputLines(args.CreasesFromLines);
 }
 
 // Runs the filter and prints its warnings (unless `quiet`) and errors. False where it failed.
@@ -365,7 +370,7 @@ bool writeSurface(vtkPolyData* output, const std::string& path, const std::strin
   return true;
 }
 
-// Prints the run summary: vertices, triangles, angles, error, time.
+// Prints the run summary: vertices, triangles, angles, error, crease edges (feature mode), time.
 void printSummary(const Arguments& args, vtkPolyData* output, bool reached)
 {
   const double bound = fieldValue(output, "HausdorffDistanceBound");
@@ -379,8 +384,11 @@ void printSummary(const Arguments& args, vtkPolyData* output, bool reached)
             << fieldValue(output, "AchievedMinimumAngle") << " deg (target " << args.MinAngle
             << ", " << (reached ? "reached" : "NOT reached") << ")\n"
             << std::scientific << std::setprecision(3) << "  max error       " << err
-            << " (certified two-sided bound; limit " << bound << ")\n"
-            << std::fixed << std::setprecision(2) << "  time            "
+            << " (certified two-sided bound; limit " << bound << ")\n";
+  if (args.FeatureAngle > 0 || args.CreasesFromLines)
+    std::cout << std::defaultfloat << "  crease edges    " << fieldValue(output, "FeatureEdges") << " -> "
+              << fieldValue(output, "OutputFeatureEdges") << "\n";
+  std::cout << std::fixed << std::setprecision(2) << "  time            "
             << fieldValue(output, "ElapsedSeconds") << " s\n";
 }
 
@@ -416,6 +424,7 @@ std::vector<StatsItem> statsItems(const Arguments& args, vtkPolyData* input, vtk
     { "non_manifold_edges", fieldValue(output, "NonManifoldEdges") },
     { "non_manifold_points", fieldValue(output, "NonManifoldPoints") },
     { "feature_angle_deg", args.FeatureAngle },
+    { "creases_from_lines", args.CreasesFromLines ? 1.0 : 0.0 },
     { "feature_edges", fieldValue(output, "FeatureEdges") },
     { "output_feature_edges", fieldValue(output, "OutputFeatureEdges") },
   };

@@ -128,6 +128,7 @@ ebr::Options coreOptions(const CoreProperties& p, double errorBound, const Surfa
   opt.certifyDepth = p.CertificationDepth;
   opt.threads = p.NumberOfThreads > 0 ? p.NumberOfThreads : defaultThreads();
   opt.featureAngle = p.FeatureAngle;
+  opt.featureEdges = surface.CreaseEdges;
   return opt;
 }
 
@@ -153,6 +154,13 @@ bool runCore(vtkErrorBoundedRemesh* self, ebr::Options options, const Surface& s
     vtkErrorWithObjectMacro(
       self, << "Cannot remesh this input: " << result.message << hint.str() << ".");
     return false;
+  }
+  if (result.stats.ignoredFeatureEdges > 0)
+  {
+    vtkWarningWithObjectMacro(self, << result.stats.ignoredFeatureEdges
+                                    << " segment(s) of the input's lines are no edge of the surface"
+                                       " (or run along a non-manifold or seam edge) and are no creases"
+                                       " (CreasesFromInputLines).");
   }
   for (const auto& w : result.warnings)
   {
@@ -222,7 +230,8 @@ int vtkErrorBoundedRemesh::RemeshSurface(vtkPolyData* input, vtkPolyData* output
 
   // 1. convert the input: its surface triangles and the points they use
   Surface surface;
-  if (!convertInput(this, input, this->MinimumAngle, this->SimplificationAngleGuard, surface))
+  if (!convertInput(this, input, this->MinimumAngle, this->SimplificationAngleGuard,
+        this->CreasesFromInputLines, surface))
     return 0;
   // 2. clean: weld duplicate points, drop triangles that repeat a point or a triangle
   // (progress events between the steps: on a large input each takes a good part of a second)
@@ -298,6 +307,7 @@ void vtkErrorBoundedRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CertificationDepth: " << this->CertificationDepth << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "CreasesFromInputLines: " << this->CreasesFromInputLines << "\n";
   os << indent << "AchievedMinimumAngle: " << this->AchievedMinimumAngle << "\n";
   os << indent << "AchievedMaximumError: " << this->AchievedMaximumError << "\n";
   os << indent << "AbsoluteErrorBound: " << this->AbsoluteErrorBound << "\n";

@@ -25,9 +25,9 @@
  * Input: vtkPolyData, whatever a scanner, a CAD exporter or a simulation produced. What happens to
  * each kind of bad input (docs/ROBUSTNESS.md lists the test of each):
  *  - Triangles are used as they are; quads, polygons and triangle strips are triangulated; vertex
- *    and line cells are dropped with a warning (they are not surface), and so are polygon and strip
- *    cells with fewer than three points; the point ids of dropped cells are not read (a bad id
- *    there is no error).
+ *    and line cells are dropped with a warning (they are not surface; with CreasesFromInputLines
+ *    line cells mark creases instead), and so are polygon and strip cells with fewer than three
+ *    points; the point ids of dropped cells are not read (a bad id there is no error).
  *  - Points with identical coordinates are welded into one (WeldDuplicatePoints, on by default), so
  *    a triangle soup (an STL read without merging, every triangle with its own points) is remeshed
  *    as the surface it describes. Only exact duplicates are merged; the count is the field value
@@ -363,6 +363,25 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Creases marked by the user: when on, the input's line and polyline cells are not dropped but
+   * say which edges are creases. Each segment of a line (two consecutive points) that is an edge of
+   * the surface becomes a crease edge of the feature-preserving mode, with its guarantees (see
+   * FeatureAngle), whether FeatureAngle is 0 (only the marked edges are creases) or not (both).
+   * Corners are where three or more creases meet, where one ends, or where it turns by more than
+   * FeatureAngle (45 degrees when FeatureAngle is 0). The lines name the surface's points by id;
+   * with WeldDuplicatePoints on, a copy of a point with the same coordinates names it too, so the
+   * output of vtkFeatureEdges or a hand-drawn selection appended to the surface
+   * (vtkAppendPolyData) works as it is. A segment that is no edge of the surface is ignored, with a
+   * warning that counts them; ids outside the input's points are an error. Default off: line cells
+   * are dropped, with a warning.
+   */
+  vtkSetMacro(CreasesFromInputLines, bool);
+  vtkGetMacro(CreasesFromInputLines, bool);
+  vtkBooleanMacro(CreasesFromInputLines, bool);
+  ///@}
+
+  ///@{
   /** Results of the last run. */
   vtkGetMacro(AchievedMinimumAngle, double);
   vtkGetMacro(AchievedMaximumError, double);
@@ -412,6 +431,7 @@ protected:
   int CertificationDepth = 24;
   int NumberOfThreads = 0;
   double FeatureAngle = 0.0;
+  bool CreasesFromInputLines = false;
 
   double AchievedMinimumAngle = 0.0;
   double AchievedMaximumError = 0.0;

@@ -219,11 +219,51 @@ void triangulateCells(vtkErrorBoundedRemesh* self, vtkPolyData* input, Surface& 
   }
 }
 
-// Step 1: the input's surface, in `surface`: the angle properties checked, vertex and line cells
-// dropped (with a warning), polygons and strips triangulated, the points they use checked and
-// copied. False, with an error, where the input cannot be remeshed.
+// The segments of the input's line cells (CreasesFromInputLines), as point id pairs. False, with an
+// error, where a line names a point the input does not have.
+bool readCreaseLines(vtkErrorBoundedRemesh* self, vtkPolyData* input, Surface& surface)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkCellArray* lines = input->GetLines();
+  if (!lines)
+    return true;
+  vtkSmartPointer<vtkCellArrayIterator> it = vtk::TakeSmartPointer(lines->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+      if (ids[k] < 0 || ids[k] >= np)
+      {
+        vtkErrorWithObjectMacro(self, << "Line cell " << it->GetCurrentCellId() << " names point " << ids[k]
+                                      << ", but the input has " << np
+                                      << " points (CreasesFromInputLines reads the lines as creases).");
+        return false;
+      }
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+      if (ids[k] != ids[k + 1])
+        surface.CreaseEdges.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]) });
+  }
+  std::vector<char> listed(surface.Used.size(), 0);
+  for (const auto& e : surface.CreaseEdges)
+    for (int v : e)
+      if (!surface.Used[v] && !listed[v])
+      {
+        listed[v] = 1;
+        double x[3];
+        input->GetPoint(v, x);
+        surface.LineOnlyPoints.emplace_back(v, ebr::Vec3(x[0], x[1], x[2]));
+      }
+  return true;
+}
+
+// Step 1: the input's surface, in `surface`: the angle properties checked, vertex cells dropped
+// (with a warning), line cells read as creases (creasesFromLines) or dropped, polygons and strips
+// triangulated, the points they use checked and copied. False, with an error, where the input
+// cannot be remeshed.
 bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimumAngle,
-  double simplificationAngleGuard, Surface& surface)
+  double simplificationAngleGuard, bool creasesFromLines, Surface& surface)
 {
   if (!std::isfinite(minimumAngle) || !std::isfinite(simplificationAngleGuard))
   {
@@ -245,7 +285,8 @@ bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimu
       }
   }
   const vtkIdType np = input->GetNumberOfPoints();
-  const vtkIdType nVerts = input->GetNumberOfVerts(), nLines = input->GetNumberOfLines();
+  const vtkIdType nVerts = input->GetNumberOfVerts(),
+                  nLines = creasesFromLines ? 0 : input->GetNumberOfLines();
   if (nVerts > 0 || nLines > 0)
   {
     vtkWarningWithObjectMacro(self, << "Dropped " << nVerts << " vertex cell(s) and " << nLines
@@ -260,6 +301,8 @@ bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimu
   }
   if (!markSurfacePoints(self, input, surface.Used) ||
     !copySurfacePoints(self, input, surface.Used, surface.Points))
+    return false;
+  if (creasesFromLines && !readCreaseLines(self, input, surface))
     return false;
   triangulateCells(self, input, surface);
   return true;
@@ -300,6 +343,20 @@ vtkIdType weldDuplicatePoints(Surface& surface)
   for (auto& t : surface.Tris)
     for (int& v : t)
       v = rep[v];
+  // a line's point that no triangle uses names the triangles' point of its coordinates, if any
+  std::vector<int> lineRep(rep);
+  for (const auto& [v, x] : surface.LineOnlyPoints)
+  {
+    const auto at = std::lower_bound(order.begin(), order.end(), x, [&](int a, const ebr::Vec3& q) {
+      const ebr::Vec3& p = pts[a];
+      return p[0] != q[0] ? p[0] < q[0] : (p[1] != q[1] ? p[1] < q[1] : p[2] < q[2]);
+    });
+    if (at != order.end() && pts[*at] == x)
+      lineRep[v] = rep[*at];
+  }
+  for (auto& e : surface.CreaseEdges)
+    for (int& v : e)
+      v = lineRep[v];
   return welded;
 }
 

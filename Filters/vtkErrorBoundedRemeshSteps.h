@@ -166,6 +166,10 @@ struct Surface
   std::vector<std::array<int, 3>> Tris;
   std::vector<std::array<vtkIdType, 3>> InputIds;
   std::vector<vtkIdType> InputCell;
+  std::vector<std::array<int, 2>> CreaseEdges; ///< CreasesFromInputLines: line segments, in the core's ids
+  /// the points of those lines that no triangle uses, and their coordinates (welding may name a
+  /// triangle's point of the same coordinates for them)
+  std::vector<std::pair<int, ebr::Vec3>> LineOnlyPoints;
   void add(vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c)
   {
     this->Tris.push_back({ static_cast<int>(a), static_cast<int>(b), static_cast<int>(c) });
@@ -242,7 +246,7 @@ struct OutputAngles
 
 // ---- 1.-3. the input side (vtkErrorBoundedRemeshInput.cxx)
 bool convertInput(vtkErrorBoundedRemesh* self, vtkPolyData* input, double minimumAngle,
-  double simplificationAngleGuard, Surface& surface);
+  double simplificationAngleGuard, bool creasesFromLines, Surface& surface);
 vtkIdType cleanSurface(vtkErrorBoundedRemesh* self, bool weld, Surface& surface);
 bool setUpLocalFrame(vtkErrorBoundedRemesh* self, double maximumDistance, int mode,
   Surface& surface, LocalFrame& frame);

@@ -278,6 +278,22 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="CreasesFromInputLines"
+                         label="Creases From Input Lines"
+                         command="SetCreasesFromInputLines"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Creases marked by the user: the input's line and polyline cells are not dropped but mark
+          creases. Each segment of a line that is an edge of the surface is kept as a crease of the
+          feature-preserving mode, with its guarantees, whether Feature Angle is 0 (only the marked
+          edges) or not (both). With Weld Duplicate Points on, the output of Feature Edges or a
+          selection appended to the surface (Append Geometry) works as it is. Segments that are no
+          edge of the surface are ignored, with a warning. Default off: line cells are dropped.
+        </Documentation>
+      </IntVectorProperty>
+
       <!-- Results of the last run (read-only). The same values are in the output's field data. -->
       <DoubleVectorProperty name="AchievedMinimumAngle"
                             command="GetAchievedMinimumAngle"

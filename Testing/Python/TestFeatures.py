@@ -18,6 +18,18 @@ creases itself (dihedral angle >= 45 degrees, and the boundary) and checks:
   - the output crease lines are edges of the output triangles;
   - the surface: every angle >= 30 (reached), and the distance both ways, sampled, within δ;
   - with FeatureAngle 0 the second output is empty.
+Creases marked by the user (CreasesFromInputLines), on `marked square`: a square lifted onto a
+smooth bump, whose triangles are slivers (points slid at random, those of the marked lines along
+their line), with line cells along its diagonal and across its middle, curves on the bump (no
+dihedral crease anywhere):
+  - with FeatureAngle 0 the output's crease lines and the marked lines are within δ of each other
+    (samples both ways), the lines' ends and their crossing are output points bit for bit, every
+    angle >= 30 and the surface within δ;
+  - the same lines on copies of the points (vtkAppendPolyData of the surface and the lines) give
+    the same output (welding maps them);
+  - without the property the lines are dropped and the second output is empty;
+  - a segment that is no edge is ignored with a warning; a line naming a point that does not exist
+    is an error with an empty output.
 """
 import math
 import os
@@ -37,8 +49,10 @@ from errorboundedremesh import vtkErrorBoundedRemesh
 from vtkmodules.vtkCommonCore import vtkPoints, reference
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray, vtkStaticCellLocator, vtkGenericCell
 from vtkmodules.vtkFiltersSources import vtkTessellatedBoxSource
-from vtkmodules.vtkFiltersCore import vtkTriangleFilter, vtkCleanPolyData
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter, vtkCleanPolyData, vtkAppendPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 
 THETA, REL, FEATURE = 30.0, 0.002, 45.0
 
@@ -237,12 +251,163 @@ def run_case(name, pd):
     check(f.GetOutput(1).GetNumberOfCells() == 0, "%s: FeatureAngle 0: no crease lines" % name)
 
 
+BUMP = 0.12
+
+
+def marked_square(seed, n=24):
+    """A unit square of n x n quads, each split along its rising diagonal, lifted onto the bump
+    z = BUMP sin(pi x) sin(pi y); the points slid at random (the boundary's along the boundary, the
+    marked lines' along their line); line cells along the diagonal y = x and the middle y = 0.5,
+    curves on the bump. Returns the surface, and the lines as point id lists."""
+    rng = random.Random(seed)
+    h = 1.0 / n
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for j in range(n + 1):
+        for i in range(n + 1):
+            x, y = i * h, j * h
+            on_edge_x, on_edge_y = i in (0, n), j in (0, n)
+            if (i == j and 2 * i == n) or (2 * j == n and i in (0, n)):
+                pass  # (the lines' crossing, and the middle line's ends: the lines stay straight)
+            elif i == j and 0 < i < n:
+                t = x + rng.uniform(-0.3, 0.3) * h
+                x, y = t, t
+            elif 2 * j == n and 0 < i < n:
+                x += rng.uniform(-0.4, 0.4) * h
+            elif not on_edge_x and not on_edge_y:
+                x += rng.uniform(-0.35, 0.35) * h
+                y += rng.uniform(-0.35, 0.35) * h
+            elif not (on_edge_x and on_edge_y):
+                if on_edge_x:
+                    y += rng.uniform(-0.4, 0.4) * h
+                else:
+                    x += rng.uniform(-0.4, 0.4) * h
+            pts.InsertNextPoint(x, y, BUMP * math.sin(math.pi * x) * math.sin(math.pi * y))
+    tris = vtkCellArray()
+    vid = lambda i, j: j * (n + 1) + i
+    for j in range(n):
+        for i in range(n):
+            tris.InsertNextCell(3, (vid(i, j), vid(i + 1, j), vid(i + 1, j + 1)))
+            tris.InsertNextCell(3, (vid(i, j), vid(i + 1, j + 1), vid(i, j + 1)))
+    pd = vtkPolyData()
+    pd.SetPoints(pts)
+    pd.SetPolys(tris)
+    lines = [[vid(k, k) for k in range(n + 1)], [vid(k, n // 2) for k in range(n + 1)]]
+    return pd, lines
+
+
+def with_lines(pd, lines, copies):
+    """`pd` with line cells along `lines`: on its own points, or on copies of them appended to it."""
+    if not copies:
+        out = vtkPolyData()
+        out.DeepCopy(pd)
+        cells = vtkCellArray()
+        for l in lines:
+            cells.InsertNextCell(len(l), l)
+        out.SetLines(cells)
+        return out
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    cells = vtkCellArray()
+    for l in lines:
+        ids = [pts.InsertNextPoint(pd.GetPoint(v)) for v in l]
+        cells.InsertNextCell(len(ids), ids)
+    only = vtkPolyData()
+    only.SetPoints(pts)
+    only.SetLines(cells)
+    app = vtkAppendPolyData()
+    app.AddInputData(pd)
+    app.AddInputData(only)
+    app.Update()
+    return app.GetOutput()
+
+
+def messages(f):
+    """The filter's warnings and errors, as they are raised."""
+    caught = {"WarningEvent": [], "ErrorEvent": []}
+
+    def catcher(event):
+        @calldata_type(VTK_STRING)
+        def caught_one(obj, ev, text):
+            caught[event].append(str(text))
+        return caught_one
+    for event in caught:
+        f.AddObserver(event, catcher(event))
+    return caught
+
+
+def run_marked_lines(seed):
+    name = "marked square seed %d" % seed
+    print("== %s" % name)
+    pd, lines = marked_square(seed)
+    points, tris = surface(pd)
+    b = pd.GetBounds()
+    delta = REL * math.sqrt(sum((b[2 * i + 1] - b[2 * i]) ** 2 for i in range(3)))
+    marked = [(l[k], l[k + 1]) for l in lines for k in range(len(l) - 1)]
+    results = []
+    for copies in (False, True):
+        f = vtkErrorBoundedRemesh()
+        f.SetInputData(with_lines(pd, lines, copies))
+        f.SetMinimumAngle(THETA)
+        f.SetMaximumHausdorffDistance(REL)
+        f.CreasesFromInputLinesOn()
+        f.Update()
+        out, creases = f.GetOutput(0), f.GetOutput(1)
+        opoints, otris = surface(out)
+        lines_out = [tuple(creases.GetCell(c).GetPointIds().GetId(k) for k in range(2)) for c in range(creases.GetNumberOfCells())]
+        results.append((opoints, otris, sorted(lines_out)))
+    (opoints, otris, lines_out), again = results[0], results[1]
+    check(len(lines_out) > 0, "%s: the output has crease lines (%d)" % (name, len(lines_out)))
+    d_in = max_distance(points, marked, as_lines(opoints, lines_out), delta / 8)
+    d_out = max_distance(opoints, lines_out, as_lines(points, marked), delta / 8)
+    check(d_in <= delta and d_out <= delta,
+          "%s: output crease lines within delta of the marked lines, both ways (%.3g, %.3g <= %.3g)" % (name, d_in, d_out, delta))
+    have = set(opoints)
+    ends = [points[l[0]] for l in lines] + [points[l[-1]] for l in lines] + [points[lines[0][len(lines[0]) // 2]]]
+    check(all(p in have for p in ends), "%s: the lines' ends and their crossing are output points" % name)
+    edges_out = set()
+    for t in otris:
+        for k in range(3):
+            edges_out.add(tuple(sorted((t[k], t[(k + 1) % 3]))))
+    check(all(tuple(sorted(e)) in edges_out for e in lines_out), "%s: crease lines are triangle edges" % name)
+    angle = min_angle(opoints, otris)
+    check(angle >= THETA - 1e-9, "%s: every angle >= %g (%.3f)" % (name, THETA, angle))
+    d1 = surface_samples_distance(opoints, otris, pd)
+    check(d1 <= delta, "%s: surface distance, sampled: %.4g <= %.4g" % (name, d1, delta))
+    check(again == results[0], "%s: the lines on appended copies of the points give the same output" % name)
+    print("   faces %d -> %d, marked edges %d -> crease edges %d" % (len(tris), len(otris), len(marked), len(lines_out)))
+    # off: the lines are dropped
+    f = vtkErrorBoundedRemesh()
+    f.SetInputData(with_lines(pd, lines, False))
+    f.SetMaximumHausdorffDistance(REL)
+    said = messages(f)
+    f.Update()
+    check(f.GetOutput(1).GetNumberOfCells() == 0 and any("line cell" in w for w in said["WarningEvent"]),
+          "%s: without CreasesFromInputLines the lines are dropped, with a warning" % name)
+    # a segment that is no edge (corner to corner across the square), and an id past the points
+    f = vtkErrorBoundedRemesh()
+    f.SetInputData(with_lines(pd, lines + [[0, pd.GetNumberOfPoints() - 1 - 24]], False))
+    f.SetMaximumHausdorffDistance(REL)
+    f.CreasesFromInputLinesOn()
+    said = messages(f)
+    f.Update()
+    check(f.GetOutput(1).GetNumberOfCells() > 0 and any("1 segment(s)" in w and "no edge" in w for w in said["WarningEvent"]),
+          "%s: a segment that is no edge is ignored, with a warning" % name)
+    f.SetInputData(with_lines(pd, lines + [[0, pd.GetNumberOfPoints() + 5]], False))
+    said = messages(f)
+    f.Update()
+    check(f.GetOutput(0).GetNumberOfCells() == 0 and any("names point" in e for e in said["ErrorEvent"]),
+          "%s: a line naming a point that does not exist is an error" % name)
+
+
 data = sys.argv[1]
 seeds = int(sys.argv[sys.argv.index("--seeds") + 1]) if "--seeds" in sys.argv else 3
 for seed in range(seeds):
     run_case("box seed %d" % seed, box(seed, False))
     run_case("open box seed %d" % seed, box(seed, True))
 run_case("cylinder", read(os.path.join(data, "cylinder_cad.vtp")))
+for seed in range(seeds):
+    run_marked_lines(seed)
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)
