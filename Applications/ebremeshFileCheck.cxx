@@ -15,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace ebremesh
@@ -61,12 +62,26 @@ int typeSize(const std::string& t, bool& isSigned)
   return 0;
 }
 
-std::vector<std::string> words(const std::string& line)
+// A header line's words as vtkPLY::get_words makes them: the line is a C string (it ends at a NUL
+// byte), "vertex_index" becomes "vertex_indices" with the rest of the line dropped, tabs and
+// carriage returns are spaces, and words are separated by spaces only.
+std::vector<std::string> words(std::string line)
 {
+  line.resize(std::min(line.size(), line.find('\0')));
+  const size_t index = line.find("vertex_index");
+  if (index != std::string::npos)
+    line = line.substr(0, index) + "vertex_indices";
   std::vector<std::string> w;
-  std::istringstream in(line);
-  for (std::string s; in >> s;)
-    w.push_back(s);
+  std::string word;
+  for (char c : line + " ")
+    if (c == ' ' || c == '\t' || c == '\r')
+    {
+      if (!word.empty())
+        w.push_back(word);
+      word.clear();
+    }
+    else
+      word += c;
   return w;
 }
 
@@ -120,7 +135,10 @@ std::string parseHeader(const std::string& data, Format& format, std::vector<Ele
         return "it does not start with the line 'ply'";
       continue;
     }
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
+    // (a line without words ends the reader's header: what follows would be read as the body)
+    if (w.empty())
+      return "header line " + std::to_string(lineNo) + " is empty: the reader would end the header there";
+    if (w[0] == "comment" || w[0] == "obj_info")
       continue;
     const std::string where = "header line " + std::to_string(lineNo);
     if (w[0] == "format")
@@ -143,6 +161,9 @@ std::string parseHeader(const std::string& data, Format& format, std::vector<Ele
       if (w.size() != 3 || !parseCount(w[2], e.Count))
         return where + ": an element line is not 'element NAME COUNT' with a count below 2^31";
       e.Name = w[1];
+      for (const Element& other : elements)
+        if (other.Name == e.Name)
+          return where + ": a second element named '" + e.Name + "'";
       elements.push_back(e);
     }
     else if (w[0] == "property")
@@ -307,6 +328,10 @@ std::string checkAsciiBody(const std::string& data, size_t pos, const std::vecto
         return rowProblem(e, r, "the file ends without a line end");
       if (eol - pos > static_cast<size_t>(MaxAsciiLine))
         return rowProblem(e, r, "the line is longer than the reader's line buffer");
+      // (the reader's lines are C strings, and it rewrites "vertex_index" in every line it reads)
+      const std::string_view row(data.data() + pos, eol - pos);
+      if (row.find('\0') != std::string_view::npos || row.find("vertex_index") != std::string_view::npos)
+        return rowProblem(e, r, "the line holds a NUL byte or the word vertex_index");
       w.clear();
       for (size_t i = pos; i < eol;)
       {

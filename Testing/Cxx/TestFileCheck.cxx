@@ -126,6 +126,22 @@ TEST_CASE(LyingHeadersAreRefused)
   CHECK(!checkAndRead(""));
   CHECK(!checkAndRead("solid not a ply file\n"));
   CHECK(!checkAndRead("ply\n" + std::string(5000, 'a') + "\n"));
+  // the reader's header rules: an empty line ends its header; a second element of a name hides
+  // behind the first (the fuzzer's file: a vertex element without y and z, then one with them);
+  // a line is a C string; only spaces, tabs and carriage returns separate words
+  const std::string v3 = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + body;
+  CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + faces));
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\n\n" + v3 + faces));
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n" + v3 + faces));
+  CHECK(checkAndRead("ply\nformat ascii 1.0\n" + std::string("element vertex 3\0junk\n", 22) +
+    "property float x\nproperty float y\nproperty float z\n" + faces));
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement\vvertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\n" + faces));
+  CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_index\n"
+                     "end_header\n" + body));
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_indices\n"
+                      "end_header\n0 0 0\n1 0 0\n0 1 0 vertex_index\n3 0 1 2\n"));
 }
 
 TEST_CASE(TruncationsNeverCrashTheReader)
