@@ -60,6 +60,8 @@ void Remesher::anglePass()
     if (nw > 1)
       ++BatchesRun;
     decideAll(nw, decided, decide);
+    if (Aborted)
+      return;
     Wrote.clear();
     for (int i = 0; i < nw; ++i)
     {

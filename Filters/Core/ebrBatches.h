@@ -17,7 +17,8 @@
  *
  * Determinism: batches are chosen and kept the same way on one lane as on several (UseBatches does
  * not depend on the lane count), so the operators and their order, hence the output, are the same
- * on any number of threads. Termination: the first item of a batch is always kept, so every batch
+ * on any number of threads. The abort is asked for between decisions (pollAbort()); it only
+ * stops the run, it never changes a decision. Termination: the first item of a batch is always kept, so every batch
  * settles at least one queue entry, and entries are pushed only by an applied operator.
  */
 #ifndef ebrBatches_h
@@ -38,6 +39,7 @@ template <class F>
 void Remesher::decideBatch(int n, Verdict* decided, const F& decide)
 {
   std::atomic<int> taken{ 0 }, deciding{ 0 };
+  StopDeciding = false;
   const int lanes = Lanes->lanes();
   Lanes->run(lanes, [&](int, int lane) {
     OpScratch& x = DecideScratch[lane];
@@ -54,8 +56,12 @@ void Remesher::decideBatch(int n, Verdict* decided, const F& decide)
       } scope{ x.Inline, deciding };
       deciding.fetch_add(1);
       x.Inline = true; // (no task batches of its own: every lane is deciding)
-      for (int i; (i = taken.fetch_add(1)) < n;)
+      for (int i; !StopDeciding.load(std::memory_order_relaxed) && (i = taken.fetch_add(1)) < n;)
+      {
         decided[i] = decide(i, x) ? Verdict::Accepted : Verdict::Rejected;
+        if (lane == 0 && !pollAbort()) // (the calling thread: the progress callback is its own)
+          StopDeciding = true;
+      }
     }
     for (int spins = 0; deciding.load() > 0; ++spins)
     {
@@ -72,6 +78,8 @@ void Remesher::decideBatch(int n, Verdict* decided, const F& decide)
         }
         Helping[other].fetch_sub(1);
       }
+      if (lane == 0 && !StopDeciding.load(std::memory_order_relaxed) && !pollAbort())
+        StopDeciding = true;
       if (!helped)
         cpuRelax(spins);
     }
@@ -87,7 +95,7 @@ void Remesher::decideAll(int n, Verdict* decided, const F& decide)
   if (n > 1 && Lanes->lanes() > 1)
     decideBatch(n, decided, decide);
   else
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n && (i == 0 || pollAbort()); ++i)
       decided[i] = decide(i, DecideScratch[0]) ? Verdict::Accepted : Verdict::Rejected;
 }
 

@@ -44,6 +44,8 @@ bool Remesher::reportProgress(double f)
 {
   if (Aborted)
     return false;
+  LastFraction = f;
+  LastReport = std::chrono::steady_clock::now();
   if (Opt.progress && !Opt.progress(ProgressLo + (ProgressHi - ProgressLo) * std::clamp(f, 0.0, 1.0)))
   {
     Aborted = true;
@@ -51,6 +53,15 @@ bool Remesher::reportProgress(double f)
     return false;
   }
   return true;
+}
+
+bool Remesher::pollAbort()
+{
+  if (Aborted)
+    return false;
+  if (!Opt.progress || std::chrono::steady_clock::now() - LastReport < AbortPollInterval)
+    return true;
+  return reportProgress(LastFraction);
 }
 
 // ================================================================================================
@@ -177,6 +188,8 @@ void Remesher::collapsePass(bool simplifying)
       return queryCollapse(2 * win[i].Id, alpha, simplifying, x, BatchDecision[i], i > 0);
     };
     decideAll(nw, decided, decide);
+    if (Aborted)
+      return;
     Wrote.clear();
     for (int i = 0; i < nw; ++i)
     {

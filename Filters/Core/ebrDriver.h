@@ -344,6 +344,16 @@ private:
   // The core's unit tests reach the parts of a run through it (Testing/Cxx/TestCoreParts.cxx).
   friend struct RemesherTestAccess;
   double ProgressLo = 0, ProgressHi = 1;
+  // The abort inside a batch: a batch of certified decisions can take a third of a second on a
+  // large mesh, so the calling thread asks the progress callback again between its own decisions
+  // (pollAbort(), at most every AbortPollInterval, with the fraction last reported); once it says
+  // stop, StopDeciding makes every lane leave the batch's undecided items undecided, and the pass
+  // returns without making the batch's operators (the mesh stays as it was before the batch).
+  static constexpr std::chrono::milliseconds AbortPollInterval{ 20 };
+  std::chrono::steady_clock::time_point LastReport{};
+  double LastFraction = 0;
+  std::atomic<bool> StopDeciding{ false };
+  bool pollAbort();
 
   // The remesh faces' boxes in a hash grid, for the no-crossing constraint (ebrCrossingGrid.h).
   CrossingGrid Grid;

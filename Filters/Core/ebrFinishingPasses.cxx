@@ -143,6 +143,8 @@ void Remesher::finalRelocation(Scope scope)
       return queryRelocation(order[sel[k]].second, 0.1, x, BatchDecision[k], k > 0);
     };
     decideAll(nw, decided, decide);
+    if (Aborted)
+      return;
     Wrote.clear();
     for (int k = 0; k < nw; ++k)
     {

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <thread>
 #include <cmath>
 
@@ -1036,6 +1037,44 @@ TEST_CASE(AbortLeavesAValidMesh)
   auto rep = m.fromTriangles(r.points, r.triangles);
   CHECK(rep.ok && m.validate().empty());
   CHECK(eulerCharacteristic(m) == 2);
+}
+
+// An abort inside a batch of decisions (Remesher::pollAbort): a callback slower than the poll
+// interval makes the calling thread ask it between every two of its decisions, so an abort at the
+// k-th call lands inside the simplification's, the angle pass's or the coarsening's batches for
+// the k tried (checked once by a print where the batch stops: all six but one stop inside a batch
+// on two threads). Each aborted run must leave a valid mesh of the same topology within the bound.
+TEST_CASE(AbortInsideBatchesLeavesAValidMesh)
+{
+  Soup s = uvSphere(32, 18);
+  ebr::BruteForceQuery q(s.P, s.T);
+  ebr::Mesh in;
+  in.fromTriangles(s.P, s.T);
+  const double delta = 0.002 * diagonal(s.P);
+  for (int stopAt : { 5, 11, 17, 26, 35, 47 })
+  {
+    ebr::Options opt;
+    opt.maxError = delta;
+    opt.minAngle = 35;
+    opt.threads = 2;
+    int calls = 0;
+    opt.progress = [&](double) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(22));
+      return ++calls < stopAt;
+    };
+    auto r = ebr::remesh(s.P, s.T, q, opt);
+    CHECK(r.ok);
+    CHECK_MSG(r.stats.aborted, "abort at call " + std::to_string(stopAt) + " of " + std::to_string(calls));
+    ebr::Mesh m;
+    auto rep = m.fromTriangles(r.points, r.triangles);
+    CHECK(rep.ok && m.validate().empty());
+    CHECK(eulerCharacteristic(m) == eulerCharacteristic(in));
+    CHECK(r.stats.maxError <= delta * (1 + 1e-12));
+    const double d1 = sampledOneSided(r.points, r.triangles, s.P, s.T, 3);
+    const double d2 = sampledOneSided(s.P, s.T, r.points, r.triangles, 3);
+    CHECK_MSG(d1 <= delta * (1 + 1e-9) && d2 <= delta * (1 + 1e-9),
+      "abort at call " + std::to_string(stopAt) + ": sampled " + std::to_string(std::max(d1, d2) / delta) + " delta");
+  }
 }
 
 TEST_CASE(VertexCapStopsSplits)
