@@ -6,10 +6,16 @@
           [--hausdorff 0.002] [--absolute] [--no-simplification]
 
 INPUT is a .ply, .vtp, .vtk, .stl or .obj surface; without it a UV sphere with bad pole triangles is
-used. The figure has three panels: the histogram of all triangle angles of the input, the same for
-the output (the target angle marked), and the distribution of the per-cell certified
-ApproximationError relative to the bound. The summary (min angles, max error, vertex counts) is
-printed and written into the figure title. Exit code 1 if the output breaks the error bound.
+used. The figure, like Figures 1 and 2 of the paper: the input and the output surface, each
+triangle coloured by its smallest angle (red below the target), with their creases drawn in black
+when --feature-angle is given (the input's: edges whose faces meet at that angle or more and the
+boundary; the output's: the filter's crease lines); then the histogram of all triangle angles of the
+input, the same for the output (the target angle marked), and the distribution of the per-cell
+certified ApproximationError relative to the bound. A surface of more than --draw-limit triangles
+is not drawn (matplotlib draws every triangle). The summary (min angles, max error, vertex counts)
+is printed and written into the figure title. Exit code 1 if the output breaks the error bound.
+
+    [--feature-angle DEG] [--view ELEVATION AZIMUTH] [--draw-limit N]
 """
 import argparse
 import os
@@ -49,6 +55,89 @@ def read_surface(path):
     return reader.GetOutput()
 
 
+def triangles_of(pd):
+    """The points and the triangles (n x 3 point ids) of pd."""
+    tri = vtkTriangleFilter()
+    tri.SetInputData(pd)
+    tri.PassVertsOff()
+    tri.PassLinesOff()
+    tri.Update()
+    t = tri.GetOutput()
+    pts = vtk_to_numpy(t.GetPoints().GetData()).astype(float)
+    return pts, vtk_to_numpy(t.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+
+
+def face_min_angles(pts, conn):
+    """The smallest corner angle (degrees) of each triangle."""
+    p = pts[conn]
+    out = []
+    for i in range(3):
+        u = p[:, (i + 1) % 3] - p[:, i]
+        v = p[:, (i + 2) % 3] - p[:, i]
+        c = np.einsum("ij,ij->i", u, v) / (np.linalg.norm(u, axis=1) * np.linalg.norm(v, axis=1))
+        out.append(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+    return np.min(np.stack(out), axis=0)
+
+
+def crease_segments(pd):
+    """The line cells of pd (the filter's crease output) as an array of segments (n x 2 x 3)."""
+    if pd is None or pd.GetNumberOfLines() == 0:
+        return np.zeros((0, 2, 3))
+    pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
+    lines = pd.GetLines()
+    offsets = vtk_to_numpy(lines.GetOffsetsArray())
+    conn = vtk_to_numpy(lines.GetConnectivityArray())
+    segs = []
+    for c in range(len(offsets) - 1):
+        ids = conn[offsets[c]:offsets[c + 1]]
+        segs.extend((pts[ids[k]], pts[ids[k + 1]]) for k in range(len(ids) - 1))
+    return np.array(segs).reshape(-1, 2, 3)
+
+
+def input_creases(pd, angle):
+    """The input's creases as the filter counts them: dihedral angle >= `angle`, and the boundary."""
+    from vtkmodules.vtkFiltersCore import vtkFeatureEdges
+    fe = vtkFeatureEdges()
+    fe.SetInputData(pd)
+    fe.SetFeatureAngle(angle)
+    fe.FeatureEdgesOn()
+    fe.BoundaryEdgesOn()
+    fe.NonManifoldEdgesOff()
+    fe.ManifoldEdgesOff()
+    fe.ColoringOff()
+    fe.Update()
+    return crease_segments(fe.GetOutput())
+
+
+def draw_surface(ax, pts, conn, angles, creases, target, title, limit, view):
+    """One surface in a 3D panel: triangles coloured by their smallest angle, creases in black."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+    ax.set_title(title, fontsize=9)
+    ax.set_axis_off()
+    if len(conn) > limit:
+        ax.text2D(0.5, 0.5, "%d triangles: not drawn\n(--draw-limit %d)" % (len(conn), limit),
+                  ha="center", va="center", transform=ax.transAxes)
+        return None
+    cmap = matplotlib.colormaps["viridis"]
+    colors = cmap(np.clip(angles, 0, 60) / 60.0)
+    colors[angles < target - 1e-9] = (0.85, 0.1, 0.1, 1.0)
+    edges = (0, 0, 0, 0.25) if len(conn) <= 20000 else "face"
+    ax.add_collection3d(Poly3DCollection(pts[conn], facecolors=colors, edgecolors=edges, linewidths=0.2))
+    if len(creases):
+        ax.add_collection3d(Line3DCollection(creases, colors="black", linewidths=1.2))
+    lo, hi = pts[conn].reshape(-1, 3).min(axis=0), pts[conn].reshape(-1, 3).max(axis=0)
+    mid, half = (lo + hi) / 2, max(hi - lo) / 2
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    ax.view_init(elev=view[0], azim=view[1])
+    try:
+        ax.set_box_aspect(None, zoom=1.2)
+    except TypeError:  # (matplotlib before 3.6: no zoom)
+        pass
+    return matplotlib.cm.ScalarMappable(norm=matplotlib.colors.Normalize(0, 60), cmap=cmap)
+
+
 def triangle_angles(pd):
     """All corner angles (degrees) of the triangles of pd, as one array."""
     tri = vtkTriangleFilter()
@@ -79,6 +168,10 @@ def main():
     ap.add_argument("--absolute", action="store_true")
     ap.add_argument("--no-simplification", action="store_true")
     ap.add_argument("--save-mesh", help="also write the remeshed surface (.vtp)")
+    ap.add_argument("--feature-angle", type=float, default=0.0,
+                    help="the filter's FeatureAngle (0: off); the creases are drawn")
+    ap.add_argument("--view", type=float, nargs=2, default=(25.0, -60.0), metavar=("ELEVATION", "AZIMUTH"))
+    ap.add_argument("--draw-limit", type=int, default=150000, help="draw surfaces of at most this many triangles")
     a = ap.parse_args()
 
     if a.input:
@@ -96,6 +189,7 @@ def main():
     f.SetMaximumHausdorffDistance(a.hausdorff)
     f.SetHausdorffDistanceMode(1 if a.absolute else 0)
     f.SetInitialSimplification(not a.no_simplification)
+    f.SetFeatureAngle(a.feature_angle)
     f.Update()
     out = f.GetOutput()
     if out.GetNumberOfCells() == 0:
@@ -111,7 +205,26 @@ def main():
                    a.min_angle, "reached" if f.GetReachedMinimumAngle() else "NOT reached", err.max(), bound))
     print(summary)
 
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig = plt.figure(figsize=(15, 10.5))
+    grid = fig.add_gridspec(2, 6, height_ratios=(1.7, 1.0), hspace=0.15, left=0.05, right=0.97, bottom=0.06, top=0.93)
+    ax = [fig.add_subplot(grid[1, 2 * k:2 * k + 2]) for k in range(3)]
+    pin, cin = triangles_of(surface)
+    pout, cout = triangles_of(out)
+    creases_in = input_creases(surface, a.feature_angle) if a.feature_angle > 0 else np.zeros((0, 2, 3))
+    creases_out = crease_segments(f.GetOutput(1))
+    mappable = None
+    for k, (pts, conn, creases, label) in enumerate((
+            (pin, cin, creases_in, "Input"), (pout, cout, creases_out, "Output"))):
+        s3 = fig.add_subplot(grid[0, 3 * k:3 * k + 3], projection="3d")
+        title = "%s: %d triangles, coloured by their smallest angle" % (label, len(conn))
+        if a.feature_angle > 0:
+            title += "; %d crease segments" % len(creases)
+        m = draw_surface(s3, pts, conn, face_min_angles(pts, conn), creases, a.min_angle, title,
+                         a.draw_limit, a.view)
+        mappable = mappable or m
+    if mappable is not None:
+        bar = fig.colorbar(mappable, ax=fig.axes[-2:], orientation="horizontal", shrink=0.35, pad=0.0, aspect=40)
+        bar.set_label("smallest angle of the triangle (degrees; red: below the target %.0f)" % a.min_angle)
     bins = np.linspace(0, 180, 91)
     ax[0].hist(before, bins=bins, color="tab:gray")
     ax[0].set_title("Input: %d triangles, min angle %.2f" % (surface.GetNumberOfCells(), before.min()))
@@ -132,7 +245,6 @@ def main():
     ax[2].set_ylabel("number of output triangles")
     ax[2].legend()
     fig.suptitle(summary, fontsize=9)
-    fig.tight_layout()
     fig.savefig(a.output, dpi=100)
     print("wrote", a.output)
 

@@ -72,6 +72,14 @@ add_test(NAME ebr.packaging.example.remesh_report
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckPNG.cmake")
 set_tests_properties(ebr.packaging.example.remesh_report PROPERTIES
   ENVIRONMENT "PYTHONPATH=${ebr_build_site};MPLBACKEND=Agg" TIMEOUT 300)
+# ... and with the feature-preserving mode on a CAD tessellation: the surfaces with their creases
+set(ebr_report_features "${CMAKE_CURRENT_BINARY_DIR}/remesh_report_features.png")
+add_test(NAME ebr.packaging.example.remesh_report_features
+  COMMAND "${CMAKE_COMMAND}" -DOUTPUT=${ebr_report_features} -DMIN_BYTES=40000
+    "-DCOMMAND=${Python3_EXECUTABLE};${ebr_src}/Examples/Python/remesh_report.py;${ebr_src}/Testing/Data/cylinder_cad.vtp;--feature-angle;45;-o;${ebr_report_features}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckPNG.cmake")
+set_tests_properties(ebr.packaging.example.remesh_report_features PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${ebr_build_site};MPLBACKEND=Agg" TIMEOUT 300)
 
 # Under EBR_SANITIZE (scripts/run-sanitizers.sh) the wrapped module is instrumented but
 # /usr/bin/python3 is not, so AddressSanitizer's runtime must be preloaded into the interpreter (it
@@ -84,6 +92,7 @@ if(EBR_SANITIZE)
     OUTPUT_VARIABLE ebr_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   set_property(TEST ebr.packaging.python.build ebr.packaging.python.features ebr.packaging.xml_matches_header
     ebr.packaging.python.install ebr.packaging.example.remesh_report
+    ebr.packaging.example.remesh_report_features
     APPEND PROPERTY ENVIRONMENT_MODIFICATION
     "LD_PRELOAD=set:${ebr_asan_runtime}" "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
