@@ -207,6 +207,15 @@ std::string parseHeader(const std::string& data, Format& format, std::vector<Ele
   }
   if (!sawFormat)
     return "its header has no format line";
+  // VTK's reader reads the rows of the vertex and face elements only, from where it is in the file:
+  // the rows of another element before them are not skipped but read as theirs
+  size_t lastRead = 0;
+  for (size_t k = 0; k < elements.size(); ++k)
+    if (elements[k].Name == "vertex" || elements[k].Name == "face")
+      lastRead = k;
+  for (size_t k = 0; k < lastRead; ++k)
+    if (elements[k].Name != "vertex" && elements[k].Name != "face" && elements[k].Count > 0)
+      return "its element '" + elements[k].Name.substr(0, 40) + "' comes before the vertex or face element, and VTK's reader would read its rows as theirs";
   bool vertex = false;
   for (const Element& e : elements)
     if (e.Name == "vertex")

@@ -138,6 +138,11 @@ TEST_CASE(LyingHeadersAreRefused)
     "property float x\nproperty float y\nproperty float z\n" + faces));
   CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement\vvertex 3\nproperty float x\nproperty float y\n"
                       "property float z\n" + faces));
+  // the reader reads only the vertex and face rows, from where it is: another element before them
+  // would be read as theirs (the fuzzer's second PLY file); after them it is never read
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement camera 1\nproperty float k\n" + v3 + faces));
+  CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_indices\n"
+                     "element camera 1\nproperty float k\nend_header\n" + body + "7\n"));
   CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_index\n"
                      "end_header\n" + body));
   CHECK(!checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_indices\n"
