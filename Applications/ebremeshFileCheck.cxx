@@ -305,6 +305,9 @@ std::string checkBinaryBody(const std::string& data, size_t pos, const std::vect
         pos += static_cast<size_t>(p.CountSize);
         if (count < 0 || count > MaxListLength)
           return rowProblem(e, r, "a list of " + std::to_string(count) + " items");
+        if (p.PointIds && count > MaxFacePoints)
+          return rowProblem(e, r, "a face of " + std::to_string(count) + " points (VTK's reader keeps " +
+            std::to_string(MaxFacePoints) + " at most)");
         const unsigned long long need = static_cast<unsigned long long>(count) * static_cast<unsigned long long>(p.Size);
         if (need > n - pos)
           return rowProblem(e, r, "the file ends inside a list");
@@ -368,6 +371,9 @@ std::string checkAsciiBody(const std::string& data, size_t pos, const std::vecto
         long long count = 0;
         if (!parseCount(std::string(w[k].first, w[k].second), count) || count > MaxListLength)
           return rowProblem(e, r, "a list count that is not an integer in [0, 2^20]");
+        if (p.PointIds && count > MaxFacePoints)
+          return rowProblem(e, r, "a face of " + std::to_string(count) + " points (VTK's reader keeps " +
+            std::to_string(MaxFacePoints) + " at most)");
         ++k;
         if (w.size() - k < static_cast<size_t>(count))
           return rowProblem(e, r, "the line has fewer list items than its count");

@@ -11,12 +11,15 @@
  *
  * What it checks: the magic line and the format (ascii, binary_little_endian, binary_big_endian,
  * version 1.0); every header line (element NAME COUNT with 0 <= COUNT < 2^31, property TYPE NAME
- * or property list COUNT_TYPE ITEM_TYPE NAME with the PLY types, comment, obj_info); the header's
- * end within MaxHeaderBytes; a vertex element with x, y and z; then every row of every element:
- * binary, that its scalars and lists fit in the file; ASCII, that every value is a number, lines
- * are at most MaxAsciiLine characters (the reader's line buffer) and list counts are integers. A
- * list count must lie in [0, MaxListLength]. What the reader then returns (point ids out of range,
- * NaN coordinates) is the filter's to check.
+ * or property list COUNT_TYPE ITEM_TYPE NAME with the PLY types, comment, obj_info), split into
+ * words as the reader does (a C string, "vertex_index" rewritten, an empty line ending the header);
+ * the header's end within MaxHeaderBytes; one element per name, none but vertex and face before
+ * the last of those two (the reader does not skip other rows: it reads them as vertices or faces);
+ * a vertex element with x, y and z; then every row of every element: binary, that its scalars and
+ * lists fit in the file; ASCII, that every value is a number, lines are at most MaxAsciiLine
+ * characters (the reader's line buffer) and list counts are integers. A list count must lie in
+ * [0, MaxListLength], a face's point count in [0, MaxFacePoints], a face's point ids name vertices.
+ * What the reader then returns (NaN coordinates) is the filter's to check.
  */
 #ifndef ebremeshFileCheck_h
 #define ebremeshFileCheck_h
@@ -28,6 +31,8 @@ namespace ebremesh
 constexpr long MaxHeaderBytes = 1 << 20;
 constexpr int MaxAsciiLine = 4000;
 constexpr long MaxListLength = 1 << 20;
+/// vtkPLYReader stores a face's point count in an unsigned char: a larger face would lose points.
+constexpr long MaxFacePoints = 255;
 
 /// Empty when the file can be handed to vtkPLYReader; else what is wrong with it (one sentence,
 /// without the file name).

@@ -141,6 +141,12 @@ TEST_CASE(LyingHeadersAreRefused)
   // the reader reads only the vertex and face rows, from where it is: another element before them
   // would be read as theirs (the fuzzer's second PLY file); after them it is never read
   CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement camera 1\nproperty float k\n" + v3 + faces));
+  // a face of more than 255 points: the reader keeps its count in an unsigned char
+  std::string big = "300";
+  for (int k = 0; k < 300; ++k)
+    big += " " + std::to_string(k % 3);
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list ushort int vertex_indices\n"
+                      "end_header\n0 0 0\n1 0 0\n0 1 0\n" + big + "\n"));
   CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_indices\n"
                      "element camera 1\nproperty float k\nend_header\n" + body + "7\n"));
   CHECK(checkAndRead("ply\nformat ascii 1.0\n" + v3 + "element face 1\nproperty list uchar int vertex_index\n"
