@@ -220,10 +220,12 @@ std::string parseHeader(const std::string& data, Format& format, std::vector<Ele
   for (const Element& e : elements)
     if (e.Name == "vertex")
     {
-      int xyz = 0;
+      // (each of x, y and z: without one the reader frees its file and reads it on)
+      bool has[3] = { false, false, false };
       for (const Property& p : e.Properties)
-        xyz += !p.IsList() && (p.Name == "x" || p.Name == "y" || p.Name == "z") ? 1 : 0;
-      vertex = xyz == 3;
+        for (int k = 0; k < 3; ++k)
+          has[k] = has[k] || (!p.IsList() && p.Name == std::string(1, static_cast<char>('x' + k)));
+      vertex = has[0] && has[1] && has[2];
     }
   if (!vertex)
     return "it has no vertex element with x, y and z";

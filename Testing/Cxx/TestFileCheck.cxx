@@ -141,6 +141,9 @@ TEST_CASE(LyingHeadersAreRefused)
   // the reader reads only the vertex and face rows, from where it is: another element before them
   // would be read as theirs (the fuzzer's second PLY file); after them it is never read
   CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement camera 1\nproperty float k\n" + v3 + faces));
+  // x, y and z each (the fuzzer's third PLY file: y, y, z)
+  CHECK(!checkAndRead("ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float y\n"
+                      "property float z\n" + faces));
   // a face of more than 255 points: the reader keeps its count in an unsigned char
   std::string big = "300";
   for (int k = 0; k < 300; ++k)
