@@ -1,6 +1,6 @@
 add_executable(ebremesh ebremesh.cxx ebremeshIO.cxx ebremeshFileCheck.cxx ebremeshLegacyVtkCheck.cxx)
 target_link_libraries(ebremesh PRIVATE ErrorBoundedRemesh::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
 install(TARGETS ebremesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # (where ebremesh looks for its STL/OBJ module: the library directory, relative to its own; the
 # build tree has the install tree's layout)

@@ -12,11 +12,24 @@
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
+#include "vtkTrivialProducer.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <dlfcn.h>
 #include <iostream>
+#include <malloc.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 namespace ebremesh
 {
@@ -138,6 +151,222 @@ vtkSmartPointer<Reader> fileReader(const std::string& path)
   r->SetFileName(path.c_str());
   return r;
 }
+
+// Runs `reader` and returns its surface, or null with `problem`: a reader's error or warning, or a
+// VTK generic warning while it reads, is a failure (the legacy reader only warns where a file ends
+// before the counts it announces, and returns what it had).
+vtkPolyData* updateReader(vtkAlgorithm* reader, std::string& problem)
+{
+  MessageLog log;
+  log.watch(reader);
+  {
+    vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+    vtkNew<GenericWarningCatcher> catcher;
+    vtkOutputWindow::SetInstance(catcher);
+    reader->Update();
+    vtkOutputWindow::SetInstance(previous);
+    log.Warnings.insert(log.Warnings.end(), catcher->Caught.begin(), catcher->Caught.end());
+  }
+  vtkPolyData* input = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!log.Errors.empty() || !log.Warnings.empty() || !input)
+  {
+    problem = !log.Errors.empty() ? log.Errors.front()
+      : !log.Warnings.empty()     ? log.Warnings.front()
+                                  : "the reader gave no surface";
+    return nullptr;
+  }
+  return input;
+}
+
+// Runs `reader` in this process; null, with the message printed, where it fails.
+vtkPolyData* readHere(const std::string& path, vtkAlgorithm* reader)
+{
+  std::string problem;
+  vtkPolyData* input = updateReader(reader, problem);
+  if (!input)
+    std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
+  return input;
+}
+
+// EBREMESH_READ_IN_PROCESS=1 runs VTK's readers in the tool's own process (for exploratory fuzzing:
+// a reader's crash is then a crash the fuzzer reports, and shows what the checks still miss).
+bool readsInProcess()
+{
+  const char* v = std::getenv("EBREMESH_READ_IN_PROCESS");
+  return v && *v && std::string(v) != "0";
+}
+
+bool writeAll(int fd, const char* data, size_t n)
+{
+  while (n > 0)
+  {
+    const ssize_t k = write(fd, data, n);
+    if (k < 0 && errno == EINTR)
+      continue;
+    if (k <= 0)
+      return false;
+    data += k;
+    n -= static_cast<size_t>(k);
+  }
+  return true;
+}
+
+// What the reading process sends back: one status byte ('S' a surface follows as a VTK XML
+// PolyData document, raw appended data; 'F' a message why the file was refused), the payload's
+// length as 8 bytes, the payload.
+void sendFromChild(int fd, char status, const std::string& payload)
+{
+  const uint64_t n = payload.size();
+  char head[9];
+  head[0] = status;
+  std::memcpy(head + 1, &n, sizeof(n));
+  if (writeAll(fd, head, sizeof(head)))
+    writeAll(fd, payload.data(), payload.size());
+}
+
+// The reading process: runs `reader`, sends its surface or the problem, and ends without running
+// the tool's exit handlers.
+[[noreturn]] void readAndSend(vtkAlgorithm* reader, int fd, pid_t tool)
+{
+#ifdef __linux__
+  prctl(PR_SET_PDEATHSIG, SIGKILL); // (it goes when the tool goes, by an abort too)
+  if (getppid() != tool)
+    _exit(1); // (the tool went before the line above)
+#endif
+  for (int sig : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+    std::signal(sig, SIG_DFL); // (a crash ends it; the tool reports it)
+  std::string problem;
+  vtkPolyData* surface = updateReader(reader, problem);
+  if (!surface)
+  {
+    sendFromChild(fd, 'F', problem);
+    _exit(0);
+  }
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  MessageLog log;
+  log.watch(writer);
+  writer->SetInputData(surface);
+  writer->WriteToOutputStringOn();
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToNone();
+  writer->SetHeaderTypeToUInt64();
+  if (!writer->Write() || !log.Errors.empty())
+    sendFromChild(fd, 'F',
+      "what VTK's reader made of it cannot be passed on" +
+        (log.Errors.empty() ? std::string() : " (" + log.Errors.front() + ")"));
+  else
+    sendFromChild(fd, 'S', writer->GetOutputString());
+  _exit(0);
+}
+
+std::string describeEnd(int status)
+{
+  if (WIFSIGNALED(status))
+  {
+    const char* name = strsignal(WTERMSIG(status));
+    return "VTK's reader crashed on it (signal " + std::to_string(WTERMSIG(status)) +
+      (name ? std::string(", ") + name : std::string()) + ")";
+  }
+  if (WIFEXITED(status))
+    return "VTK's reader ended its process (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+  return "VTK's reader did not finish";
+}
+
+// Runs `reader` in a child process and takes its surface over into an XML reader made `reader`:
+// a file that crashes or aborts VTK's reader in a way the checks do not foresee is then refused
+// with a message, not a crash of the tool. The surface comes back bit for bit (raw binary arrays).
+vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgorithm>& reader)
+{
+  int fds[2];
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const pid_t tool = getpid();
+  pid_t pid = -1;
+  if (pipe(fds) == 0)
+  {
+    pid = fork();
+    if (pid < 0)
+    {
+      close(fds[0]);
+      close(fds[1]);
+    }
+  }
+  if (pid < 0) // (no process to spare: read here)
+    return readHere(path, reader);
+  if (pid == 0)
+  {
+    close(fds[0]);
+    readAndSend(reader, fds[1], tool);
+  }
+  close(fds[1]);
+  std::string message;
+  {
+    char buffer[1 << 16];
+    for (;;)
+    {
+      const ssize_t k = read(fds[0], buffer, sizeof(buffer));
+      if (k < 0 && errno == EINTR)
+        continue;
+      if (k <= 0)
+        break;
+      const bool headerDone = message.size() >= 9;
+      message.append(buffer, static_cast<size_t>(k));
+      if (!headerDone && message.size() >= 9)
+      {
+        uint64_t announced = 0;
+        std::memcpy(&announced, message.data() + 1, sizeof(announced));
+        if (announced < (uint64_t(1) << 36))
+          message.reserve(9 + announced); // (no doubling of a large surface on its way in)
+      }
+    }
+    close(fds[0]);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  uint64_t n = 0;
+  if (message.size() >= 9)
+    std::memcpy(&n, message.data() + 1, sizeof(n));
+  if (message.size() < 9 || message.size() - 9 != n || (message[0] != 'S' && message[0] != 'F'))
+  {
+    std::cerr << "ebremesh: cannot read " << path
+              << ": the file is malformed in a way ebremesh's checks do not catch: "
+              << describeEnd(status) << "\n";
+    return nullptr;
+  }
+  if (message[0] == 'F')
+  {
+    std::cerr << "ebremesh: cannot read " << path << ": " << message.substr(9) << "\n";
+    return nullptr;
+  }
+  auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  xml->ReadFromInputStringOn();
+  message.erase(0, 9);
+  xml->SetInputString(message); // (a copy: the reader keeps its own)
+  std::string().swap(message);
+  std::string problem;
+  vtkPolyData* input = updateReader(xml, problem);
+  if (!input)
+  {
+    std::cerr << "ebremesh: cannot read " << path << ": what VTK's reader made of it is not a valid surface ("
+              << problem << ")\n";
+    return nullptr;
+  }
+  // (the surface goes to a producer of its own, and the XML reader with its copies of the document)
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(input);
+  auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
+  producer->SetOutput(surface);
+  reader = producer;
+  xml = nullptr;
+#ifdef __GLIBC__
+  malloc_trim(0); // (the document's copies went on the heap: give their pages back)
+#endif
+  return surface;
+}
 } // namespace
 
 void printCannot(const char* what, const std::string& path, const MessageLog& log)
@@ -153,63 +382,38 @@ void printCannot(const char* what, const std::string& path, const MessageLog& lo
 vtkPolyData* readSurface(
   const std::string& path, const std::string& format, vtkSmartPointer<vtkAlgorithm>& reader)
 {
+  // (VTK's readers trust what a file says of itself: a PLY header, a legacy file or an OBJ that lies
+  // about its counts or indices crashes them, so their files are checked first)
+  using Check = std::string (*)(const std::string&);
+  const Check check = format == "vtk" ? &checkLegacyVtkFile
+    : format == "ply"                 ? &checkPlyFile
+    : format == "stl"                 ? &checkStlFile
+    : format == "obj"                 ? &checkObjFile
+                                      : nullptr;
+  const char* unchecked = std::getenv("EBREMESH_UNCHECKED_READ");
+  if (check && !(unchecked && *unchecked && std::string(unchecked) != "0"))
+  {
+    const std::string problem = check(path);
+    if (!problem.empty())
+    {
+      std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
+      return nullptr;
+    }
+  }
   std::string why;
   if (format == "vtp")
     reader = fileReader<vtkXMLPolyDataReader>(path);
   else if (format == "vtk")
-  {
-    const std::string problem = ebremesh::checkLegacyVtkFile(path);
-    if (!problem.empty())
-    {
-      std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
-      return nullptr;
-    }
     reader = fileReader<vtkPolyDataReader>(path);
-  }
   else if (format == "ply")
-  {
-    // (VTK's PLY reader trusts the header: a file that lies about its counts crashes it)
-    const std::string problem = ebremesh::checkPlyFile(path);
-    if (!problem.empty())
-    {
-      std::cerr << "ebremesh: cannot read " << path << ": " << problem << "\n";
-      return nullptr;
-    }
     reader = fileReader<vtkPLYReader>(path);
-  }
-  else if (format == "stl" && !(why = ebremesh::checkStlFile(path)).empty())
-  {
-    std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
-    return nullptr;
-  }
-  else if (format == "obj" && !(why = ebremesh::checkObjFile(path)).empty())
-  {
-    std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
-    return nullptr;
-  }
   else if (!(reader = geometryIO(format, path, nullptr, why)))
   {
     std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
     return nullptr;
   }
-  MessageLog log;
-  log.watch(reader);
-  {
-    vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
-    vtkNew<GenericWarningCatcher> catcher;
-    vtkOutputWindow::SetInstance(catcher);
-    reader->Update();
-    vtkOutputWindow::SetInstance(previous);
-    log.Warnings.insert(log.Warnings.end(), catcher->Caught.begin(), catcher->Caught.end());
-  }
-  vtkPolyData* input = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  // (a reader's warning is a failure too: the legacy reader only warns where a file ends before
-  // the counts it announces, and returns what it had)
-  if (!log.Errors.empty() || !log.Warnings.empty() || !input)
-  {
-    printCannot("read", path, log);
-    return nullptr;
-  }
-  return input;
+  if (readsInProcess())
+    return readHere(path, reader);
+  return readInChildProcess(path, reader);
 }
 } // namespace ebremesh

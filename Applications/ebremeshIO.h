@@ -50,9 +50,20 @@ void printCannot(const char* what, const std::string& path, const MessageLog& lo
 /**
  * Reads the surface of `path` with a reader for `format` (vtp, vtk, ply, stl, obj), made into
  * `reader`: the surface is the reader's output, so the caller keeps the reader for as long as it
- * uses the surface. PLY and STL files are checked first (ebremeshFileCheck.h); a reader's error or
- * warning, or a VTK generic warning while it reads, is a failure. Null, with the message printed
- * ("ebremesh: cannot read PATH: why"), where the surface cannot be read.
+ * uses the surface. Null, with the message printed ("ebremesh: cannot read PATH: why"), where the
+ * surface cannot be read.
+ *
+ * - Legacy VTK, PLY, STL and OBJ files are checked first (ebremeshFileCheck.h): what VTK's readers
+ *   would trust (counts, indices, a header's layout) is checked against the file.
+ * - VTK's reader then runs in a child process, which sends the surface back as a raw binary VTK XML
+ *   document, read here by a vtkXMLPolyDataReader (then `reader`). A file that still crashes or
+ *   aborts VTK's reader is refused ("... VTK's reader crashed on it (signal 11, ...)"); the tool
+ *   goes on. Where no process can be made, the reader runs here.
+ * - A reader's error or warning, or a VTK generic warning while it reads, is a failure.
+ *
+ * For testing and fuzzing: EBREMESH_READ_IN_PROCESS=1 runs the reader in this process (a crash of it
+ * is the tool's); EBREMESH_UNCHECKED_READ=1 skips the checks (the child process alone stands
+ * between a malformed file and the tool).
  */
 vtkPolyData* readSurface(
   const std::string& path, const std::string& format, vtkSmartPointer<vtkAlgorithm>& reader);

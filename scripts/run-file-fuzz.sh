@@ -10,7 +10,9 @@
 # New inputs go to BUILD_DIR/corpus (default BUILD_DIR: ./build-file-fuzz); a crash, leak or timeout
 # leaves its input in BUILD_DIR/artifacts/ and fails the script. Reproduce one with
 # BUILD_DIR/bin/ebr_fuzz_files FILE (EBR_FUZZ_VERBOSE=1 shows the tool's messages).
-# Environment: JOBS (default 2) for the build; FUZZ_ARGS extra libFuzzer arguments; FUZZ_RUNS a
+# Environment: EBREMESH_READ_IN_PROCESS=1 runs VTK's readers in the fuzzed process (their crashes
+# become findings: what the checks still miss; by default they run in a child process and a crash
+# there is a refusal, as for users); JOBS (default 2) for the build; FUZZ_ARGS extra libFuzzer arguments; FUZZ_RUNS a
 # number of executions to stop after, from an emptied BUILD_DIR/corpus-runs and the seed files in a
 # fixed order: with a fixed seed (-seed=N in FUZZ_ARGS) that run is reproducible (.ci/run does this).
 set -eu

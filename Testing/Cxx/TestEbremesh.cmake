@@ -107,4 +107,29 @@ foreach(f lying.ply short.ply short.vtk)
     message(FATAL_ERROR "no clear message for ${f}: ${last_err}")
   endif()
 endforeach()
+# VTK's readers run in a process of their own: with the checks off (EBREMESH_UNCHECKED_READ=1), a
+# file that crashes VTK's PLY reader (its assertion on a header that never ends) is refused with the
+# file named, exit 1; run in the tool's own process (EBREMESH_READ_IN_PROCESS=1), the same file
+# kills the tool, which shows the first run met a real crash
+expect_exit(1 "${CMAKE_COMMAND}" -E env EBREMESH_UNCHECKED_READ=1 "${EBREMESH}" "${WORK}/lying.ply" "${WORK}/x.vtp")
+string(FIND "${last_err}" "cannot read ${WORK}/lying.ply: the file is malformed in a way ebremesh's checks do not catch: VTK's reader crashed on it" pos)
+if(pos LESS 0)
+  message(FATAL_ERROR "no clear message for a crash of VTK's reader: ${last_err}")
+endif()
+# (env, not cmake -E env, which turns a signal into exit 1)
+execute_process(COMMAND env EBREMESH_UNCHECKED_READ=1 EBREMESH_READ_IN_PROCESS=1
+  "${EBREMESH}" "${WORK}/lying.ply" "${WORK}/x.vtp" RESULT_VARIABLE in_process_rc OUTPUT_QUIET ERROR_QUIET)
+if(in_process_rc EQUAL 0 OR in_process_rc EQUAL 1)
+  message(FATAL_ERROR "lying.ply read unchecked in the tool's process ended with ${in_process_rc}, not a crash")
+endif()
+# a surface comes back from the reading process whole: the same output either way (.obj: no
+# field data, whose ElapsedSeconds differs)
+expect_exit(0 "${EBREMESH}" "${WORK}/again.vtk" "${WORK}/via_child.obj" --quiet)
+expect_exit(0 "${CMAKE_COMMAND}" -E env EBREMESH_READ_IN_PROCESS=1 "${EBREMESH}" "${WORK}/again.vtk"
+  "${WORK}/in_process.obj" --quiet)
+file(READ "${WORK}/via_child.obj" via_child)
+file(READ "${WORK}/in_process.obj" in_process)
+if(NOT via_child STREQUAL in_process)
+  message(FATAL_ERROR "the output differs when VTK's reader runs in the tool's own process")
+endif()
 message(STATUS "ebremesh CLI: all checks passed")

@@ -37,7 +37,7 @@ file(RELATIVE_PATH ebr_fuzz_to_libdir "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_IN
 function(ebr_file_fuzz_target name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/Applications")
-  target_link_libraries(${name} PRIVATE ErrorBoundedRemesh::Filters VTK::CommonCore VTK::CommonDataModel
+  target_link_libraries(${name} PRIVATE ErrorBoundedRemesh::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::IOXML VTK::IOLegacy VTK::IOPLY ${CMAKE_DL_LIBS})
   target_compile_definitions(${name} PRIVATE EBR_TOOL_TO_LIBDIR="${ebr_fuzz_to_libdir}"
     EBR_GEOMETRY_IO_NAME="$<TARGET_FILE_NAME:ebremeshGeometryIO>")
@@ -46,7 +46,10 @@ endfunction()
 ebr_file_fuzz_target(ebr_fuzz_files_replay ${ebr_file_fuzz_sources} ReplayMain.cxx)
 add_test(NAME cli.fuzz.files.replay COMMAND ebr_fuzz_files_replay "${CMAKE_CURRENT_SOURCE_DIR}/files"
   "${CMAKE_CURRENT_SOURCE_DIR}/file-regressions")
-set_tests_properties(cli.fuzz.files.replay PROPERTIES LABELS "cli" TIMEOUT 600)
+# (VTK's readers in the replay's own process: a reproducer must stay refused by its check, not merely
+# be survived by the tool's child process)
+set_tests_properties(cli.fuzz.files.replay PROPERTIES LABELS "cli" TIMEOUT 600
+  ENVIRONMENT "EBREMESH_READ_IN_PROCESS=1")
 option(EBR_BUILD_FILE_FUZZER "Also build the libFuzzer target of ebremesh's file reading (clang)" OFF)
 if(EBR_BUILD_FILE_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

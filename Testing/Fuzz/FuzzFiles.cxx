@@ -2,7 +2,8 @@
 // libFuzzer target of ebremesh's file reading: no file, in any format it reads, may crash the tool
 // or the filter. The first byte picks the format (its value modulo 5: vtp, vtk, ply, stl, obj), the
 // other bytes are the file. ebremesh's own readSurface() (Applications/ebremeshIO.h: the PLY and
-// STL checks, VTK's readers, their warnings as failures) reads it; where it returns a surface of at
+// STL checks, VTK's readers in a child process, their warnings as failures; EBREMESH_READ_IN_PROCESS=1
+// runs the readers here, so that their crashes are found) reads it; where it returns a surface of at
 // most 200 cells and 400 points, vtkErrorBoundedRemesh remeshes it (few iterations), and every
 // output triangle must index points that exist. A refusal is fine: what must not happen is a crash,
 // a sanitizer report, a hang or an output that indexes nothing.
