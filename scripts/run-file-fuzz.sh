@@ -7,8 +7,8 @@
 # (-DEBR_BUILD_FILE_FUZZER=ON; the target and the tool's reading under -fsanitize=fuzzer,address,
 # undefined, VTK's readers as Debian built them), and fuzzes it for SECONDS (default 180) from the
 # seed files (Testing/Fuzz/files) and the reproducers of fixed crashes (Testing/Fuzz/file-regressions).
-# New inputs go to BUILD_DIR/corpus (default BUILD_DIR: ./build-file-fuzz); a crash, leak or timeout
-# leaves its input in BUILD_DIR/artifacts/ and fails the script. Reproduce one with
+# New inputs go to BUILD_DIR/corpus (default BUILD_DIR: ./build-file-fuzz); a crash or timeout
+# leaves its input in BUILD_DIR/artifacts/ and fails the script (leaks are not looked for: see below). Reproduce one with
 # BUILD_DIR/bin/ebr_fuzz_files FILE (EBR_FUZZ_VERBOSE=1 shows the tool's messages).
 # Environment: EBREMESH_READ_IN_PROCESS=1 runs VTK's readers in the fuzzed process (their crashes
 # become findings: what the checks still miss; by default they run in a child process and a crash
@@ -48,9 +48,11 @@ else
   echo "run-file-fuzz: fuzzing for $seconds s"
 fi
 status=0
-# (leaks are VTK's to keep: its readers' static tables; -detect_leaks=0)
+# (leaks are VTK's to keep: its readers' static tables, and what its XML reader loses on some broken
+# .vtp files, which the check at exit reported after 840k in-process executions; -detect_leaks=0
+# for each input and detect_leaks=0 at exit. The project's own leaks are the sanitizer suite's.)
 # shellcheck disable=SC2086
-"$build/bin/ebr_fuzz_files" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=4096 -max_len=8192 \
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$build/bin/ebr_fuzz_files" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=4096 -max_len=8192 \
   -detect_leaks=0 -print_final_stats=1 -artifact_prefix="$build/artifacts/" $runs ${FUZZ_ARGS:-} "$@" \
   > "$build/fuzz.log" 2>&1 || status=$?
 grep -E "^#[0-9]+ +(INITED|DONE)|^stat::|ERROR|FAILED|SUMMARY|Test unit written" "$build/fuzz.log" || true
