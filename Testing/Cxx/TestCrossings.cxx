@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // No new crossings on inputs that cross themselves: CAD parts made of overlapping primitives and a
 // VTK boolean union, tessellated coarsely (Testing/Data/cad_*.stl, written by
-// Benchmarks/cad_cases.py, seeds 4, 10 and 3), remeshed at 30 and 35 degrees. Checked here with the
+// Benchmarks/cad_cases.py, seeds 4, 10 and 3), remeshed at 30 and 35 degrees; and crumpled sheets
+// (crumpledSheet(): a gently bent grid whose middle is shaken by a few times its spacing, folding
+// through itself hundreds of times, as the dragon's scan does in one spot). Checked here with the
 // fuzz target's own predicates (Testing/Fuzz/FuzzChecks.h, which share nothing with the core): the
 // output has at most as many properly crossing face pairs as the welded input has touching pairs,
 // and its distance to the input, sampled both ways, is within the bound; the topology is kept.
@@ -14,7 +16,13 @@
 
 #include "vtkSTLReader.h"
 
+#include "vtkCellArray.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
+
+#include <cmath>
 #include <map>
+#include <random>
 
 namespace
 {
@@ -44,17 +52,19 @@ void soupOf(vtkPolyData* pd, std::vector<fuzz::Vec3>& P, fuzz::Tris& T)
   }
 }
 
-int checkFile(const std::string& path, double theta)
+// Remeshes `input` at theta (and at `absoluteBound`, where not 0) and checks the output.
+int checkSurface(vtkPolyData* input, const std::string& path, double theta, double absoluteBound = 0)
 {
-  vtkNew<vtkSTLReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  vtkPolyData* input = r->GetOutput();
   CHECK_MSG(input->GetNumberOfPolys() > 0, path);
   auto f = vtkSmartPointer<vtkErrorBoundedRemesh>::New();
   Log log;
   log.watch(f);
   f->SetMinimumAngle(theta);
+  if (absoluteBound > 0)
+  {
+    f->SetHausdorffDistanceMode(vtkErrorBoundedRemesh::ABSOLUTE_DISTANCE);
+    f->SetMaximumHausdorffDistance(absoluteBound);
+  }
   f->SetInputData(input);
   f->Update();
   CHECK_MSG(log.Errors.empty(), path + ": " + (log.Errors.empty() ? "" : log.Errors[0]));
@@ -86,6 +96,56 @@ int checkFile(const std::string& path, double theta)
   return 0;
 }
 
+int checkFile(const std::string& path, double theta)
+{
+  vtkNew<vtkSTLReader> r;
+  r->SetFileName(path.c_str());
+  r->Update();
+  return checkSurface(r->GetOutput(), path, theta);
+}
+
+// An n x n grid on the unit square, bent by 0.05 sin(3x) cos(2y), whose points within 0.25 of the
+// centre are moved by normal deviates of `amplitude` times the spacing (0.6 of it across the sheet,
+// all of it off it): a crumpled patch that folds through itself, in one open sheet.
+vtkSmartPointer<vtkPolyData> crumpledSheet(unsigned seed, int n, double amplitude)
+{
+  std::mt19937 rng(seed);
+  auto normal = [&] { // (Box-Muller on the generator's own numbers: the same on every library)
+    const double u = (rng() + 0.5) / 4294967296.0, v = (rng() + 0.5) / 4294967296.0;
+    return std::sqrt(-2 * std::log(u)) * std::cos(2 * vtkMath::Pi() * v);
+  };
+  const double h = 1.0 / (n - 1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      double p[3] = { i * h, j * h, 0 };
+      if (std::hypot(p[0] - 0.5, p[1] - 0.5) < 0.25)
+      {
+        const double dx = normal(), dy = normal(), dz = normal();
+        p[0] += 0.6 * amplitude * h * dx;
+        p[1] += 0.6 * amplitude * h * dy;
+        p[2] += amplitude * h * dz;
+      }
+      p[2] += 0.05 * std::sin(3 * p[0]) * std::cos(2 * p[1]);
+      points->InsertNextPoint(p);
+    }
+  vtkNew<vtkCellArray> tris;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const vtkIdType a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      const vtkIdType t1[3] = { a, b, (i + j) % 2 ? d : c }, t2[3] = { (i + j) % 2 ? a : b, d, c };
+      tris->InsertNextCell(3, t1);
+      tris->InsertNextCell(3, t2);
+    }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(tris);
+  return pd;
+}
+
 std::string DataDir;
 } // namespace
 
@@ -101,6 +161,20 @@ TEST_CASE(OverlappingPartsGainNoCrossing)
 TEST_CASE(BooleanUnionGainsNoCrossing)
 {
   checkFile(DataDir + "/cad_boolean_union.stl", 30);
+}
+
+TEST_CASE(CrumpledSheetsGainNoCrossing)
+{
+  // (the bound is 0.6 of the spacing; the shaking 1.5 and 4 spacings: hundreds to thousands of
+  // crossing pairs in)
+  for (unsigned seed : { 1u, 2u, 3u })
+    for (double amplitude : { 1.5, 4.0 })
+    {
+      auto sheet = crumpledSheet(seed, 31, amplitude);
+      char label[64];
+      std::snprintf(label, sizeof(label), "crumpled sheet %u, shaken by %g spacings", seed, amplitude);
+      checkSurface(sheet, label, 30, 0.02);
+    }
 }
 
 int main(int argc, char* argv[])
