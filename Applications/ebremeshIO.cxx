@@ -5,11 +5,16 @@
 #include "ebremeshFileCheck.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkTrivialProducer.h"
@@ -23,8 +28,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <iostream>
 #include <malloc.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #ifdef __linux__
@@ -211,17 +218,119 @@ bool writeAll(int fd, const char* data, size_t n)
   return true;
 }
 
-// What the reading process sends back: one status byte ('S' a surface follows as a VTK XML
-// PolyData document, raw appended data; 'F' a message why the file was refused), the payload's
-// length as 8 bytes, the payload.
-void sendFromChild(int fd, char status, const std::string& payload)
+// What the reading process sends back: one status byte ('S' a surface follows: the table of its
+// array names (surfaceNames()), then a VTK XML PolyData document, raw appended data; 'F' a message
+// why the file was refused), the payload's length as 8 bytes, the payload.
+void sendFromChild(int fd, char status, const std::string& payload, const std::string& more = {})
 {
-  const uint64_t n = payload.size();
+  const uint64_t n = payload.size() + more.size();
   char head[9];
   head[0] = status;
   std::memcpy(head + 1, &n, sizeof(n));
-  if (writeAll(fd, head, sizeof(head)))
-    writeAll(fd, payload.data(), payload.size());
+  if (writeAll(fd, head, sizeof(head)) && writeAll(fd, payload.data(), payload.size()))
+    writeAll(fd, more.data(), more.size());
+}
+
+// Every array of a surface, in one order: the points', then the point, cell and field data's.
+template <class Visit>
+void forEachArray(vtkPolyData* pd, Visit visit)
+{
+  if (pd->GetPoints() && pd->GetPoints()->GetData())
+    visit(pd->GetPoints()->GetData());
+  for (vtkFieldData* fd : { static_cast<vtkFieldData*>(pd->GetPointData()),
+         static_cast<vtkFieldData*>(pd->GetCellData()), pd->GetFieldData() })
+    for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
+      if (vtkAbstractArray* a = fd->GetAbstractArray(i))
+        visit(a);
+}
+
+void appendU64(std::string& out, uint64_t v)
+{
+  out.append(reinterpret_cast<const char*>(&v), sizeof(v));
+}
+
+void appendName(std::string& out, const char* name)
+{
+  out.push_back(name ? 1 : 0);
+  const size_t n = name ? std::strlen(name) : 0;
+  appendU64(out, n);
+  out.append(name ? name : "", n);
+}
+
+bool takeU64(const char*& p, const char* end, uint64_t& v)
+{
+  if (end - p < static_cast<std::ptrdiff_t>(sizeof(v)))
+    return false;
+  std::memcpy(&v, p, sizeof(v));
+  p += sizeof(v);
+  return true;
+}
+
+bool takeName(const char*& p, const char* end, bool& has, std::string& name)
+{
+  uint64_t n = 0;
+  if (p == end)
+    return false;
+  has = *p++ != 0;
+  if (!takeU64(p, end, n) || static_cast<uint64_t>(end - p) < n)
+    return false;
+  name.assign(p, static_cast<size_t>(n));
+  p += n;
+  return true;
+}
+
+// The array and component names go beside the document, not in it: VTK 9.2's XML writer writes
+// them unescaped, so a name with & " < or bytes that are not UTF-8 (valid in a legacy or PLY file)
+// made the document unreadable, and a name could write XML of its own. In the document the arrays
+// are a0, a1, ... (so also no two of one name) and named components c0, c1, ...; arrays lose their
+// information keys. Returns the table of the names the surface had, in forEachArray()'s order.
+std::string surfaceNames(vtkPolyData* pd)
+{
+  std::string table;
+  int next = 0;
+  forEachArray(pd, [&](vtkAbstractArray* a) {
+    appendName(table, a->GetName());
+    a->SetName(("a" + std::to_string(next++)).c_str());
+    const int components = a->HasAComponentName() ? a->GetNumberOfComponents() : 0;
+    appendU64(table, static_cast<uint64_t>(components));
+    for (int k = 0; k < components; ++k)
+    {
+      appendName(table, a->GetComponentName(k));
+      if (a->GetComponentName(k))
+        a->SetComponentName(k, ("c" + std::to_string(k)).c_str());
+    }
+    if (a->HasInformation())
+      a->GetInformation()->Clear();
+  });
+  return table;
+}
+
+// Gives the arrays of `pd`, read from the document, the names of the table at p; false where the
+// table does not fit the surface.
+bool restoreNames(vtkPolyData* pd, const char*& p, const char* end)
+{
+  bool ok = true;
+  int next = 0;
+  forEachArray(pd, [&](vtkAbstractArray* a) {
+    bool has = false;
+    std::string name;
+    uint64_t components = 0;
+    const std::string expected = "a" + std::to_string(next++);
+    if (!ok || !takeName(p, end, has, name) || !a->GetName() || expected != a->GetName() ||
+      !takeU64(p, end, components) || (components && components != static_cast<uint64_t>(a->GetNumberOfComponents())))
+    {
+      ok = false;
+      return;
+    }
+    a->SetName(has ? name.c_str() : nullptr);
+    for (uint64_t k = 0; k < components && ok; ++k)
+    {
+      ok = takeName(p, end, has, name);
+      if (ok && has)
+        a->SetComponentName(static_cast<vtkIdType>(k), name.c_str());
+    }
+  });
+  return ok && p == end;
 }
 
 // The reading process: runs `reader`, sends its surface or the problem, and ends without running
@@ -235,42 +344,65 @@ void sendFromChild(int fd, char status, const std::string& payload)
 #endif
   for (int sig : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
     std::signal(sig, SIG_DFL); // (a crash ends it; the tool reports it)
-  std::string problem;
-  vtkPolyData* surface = updateReader(reader, problem);
-  if (!surface)
+  const rlimit noCore = { 0, 0 };
+  setrlimit(RLIMIT_CORE, &noCore); // (a crash here is a refusal, not a core file)
+  try
   {
-    sendFromChild(fd, 'F', problem);
-    _exit(0);
+    std::string problem;
+    vtkPolyData* surface = updateReader(reader, problem);
+    if (!surface)
+    {
+      sendFromChild(fd, 'F', problem);
+      _exit(0);
+    }
+    const std::string names = surfaceNames(surface);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    MessageLog log;
+    log.watch(writer);
+    writer->SetInputData(surface);
+    writer->WriteToOutputStringOn();
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToNone();
+    writer->SetHeaderTypeToUInt64();
+    if (!writer->Write() || !log.Errors.empty())
+      sendFromChild(fd, 'F',
+        "what VTK's reader made of it cannot be passed on" +
+          (log.Errors.empty() ? std::string() : " (" + log.Errors.front() + ")"));
+    else
+    {
+      std::string head;
+      appendU64(head, names.size());
+      sendFromChild(fd, 'S', head + names, writer->GetOutputString());
+    }
   }
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  MessageLog log;
-  log.watch(writer);
-  writer->SetInputData(surface);
-  writer->WriteToOutputStringOn();
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToNone();
-  writer->SetHeaderTypeToUInt64();
-  if (!writer->Write() || !log.Errors.empty())
-    sendFromChild(fd, 'F',
-      "what VTK's reader made of it cannot be passed on" +
-        (log.Errors.empty() ? std::string() : " (" + log.Errors.front() + ")"));
-  else
-    sendFromChild(fd, 'S', writer->GetOutputString());
+  catch (const std::exception& e)
+  {
+    sendFromChild(fd, 'F', std::string("VTK's reader failed on it: ") + e.what());
+  }
+  catch (...)
+  {
+    sendFromChild(fd, 'F', "VTK's reader failed on it (an exception)");
+  }
   _exit(0);
 }
 
-std::string describeEnd(int status)
+// Why the reading process ended without sending a surface or a refusal (`status` from waitpid;
+// `reaped` false where there was none to wait for).
+std::string describeEnd(int status, bool reaped)
 {
-  if (WIFSIGNALED(status))
+  if (reaped && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+    return "its reading process was killed (signal 9: out of memory, or from outside)";
+  std::string why = "the file is malformed in a way ebremesh's checks do not catch: ";
+  if (reaped && WIFSIGNALED(status))
   {
     const char* name = strsignal(WTERMSIG(status));
-    return "VTK's reader crashed on it (signal " + std::to_string(WTERMSIG(status)) +
+    return why + "VTK's reader crashed on it (signal " + std::to_string(WTERMSIG(status)) +
       (name ? std::string(", ") + name : std::string()) + ")";
   }
-  if (WIFEXITED(status))
-    return "VTK's reader ended its process (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
-  return "VTK's reader did not finish";
+  if (reaped && WIFEXITED(status))
+    return why + "VTK's reader ended its process (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+  return why + "VTK's reader did not finish";
 }
 
 // Runs `reader` in a child process and takes its surface over into an XML reader made `reader`:
@@ -284,7 +416,12 @@ vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgo
   std::fflush(nullptr);
   const pid_t tool = getpid();
   pid_t pid = -1;
-  if (pipe(fds) == 0)
+#ifdef __linux__
+  const int piped = pipe2(fds, O_CLOEXEC);
+#else
+  const int piped = pipe(fds);
+#endif
+  if (piped == 0)
   {
     pid = fork();
     if (pid < 0)
@@ -317,14 +454,21 @@ vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgo
       {
         uint64_t announced = 0;
         std::memcpy(&announced, message.data() + 1, sizeof(announced));
-        if (announced < (uint64_t(1) << 36))
-          message.reserve(9 + announced); // (no doubling of a large surface on its way in)
+        try
+        {
+          if (announced < (uint64_t(1) << 36))
+            message.reserve(9 + announced); // (no doubling of a large surface on its way in)
+        }
+        catch (const std::bad_alloc&)
+        {
+        }
       }
     }
     close(fds[0]);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  pid_t waited;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
   {
   }
   uint64_t n = 0;
@@ -332,9 +476,7 @@ vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgo
     std::memcpy(&n, message.data() + 1, sizeof(n));
   if (message.size() < 9 || message.size() - 9 != n || (message[0] != 'S' && message[0] != 'F'))
   {
-    std::cerr << "ebremesh: cannot read " << path
-              << ": the file is malformed in a way ebremesh's checks do not catch: "
-              << describeEnd(status) << "\n";
+    std::cerr << "ebremesh: cannot read " << path << ": " << describeEnd(status, waited == pid) << "\n";
     return nullptr;
   }
   if (message[0] == 'F')
@@ -342,13 +484,28 @@ vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgo
     std::cerr << "ebremesh: cannot read " << path << ": " << message.substr(9) << "\n";
     return nullptr;
   }
+  uint64_t tableSize = 0;
+  const char* at = message.data() + 9;
+  const char* const end = message.data() + message.size();
+  if (!takeU64(at, end, tableSize) || static_cast<uint64_t>(end - at) < tableSize)
+  {
+    std::cerr << "ebremesh: cannot read " << path << ": its reading process sent no surface\n";
+    return nullptr;
+  }
+  const std::string names(at, static_cast<size_t>(tableSize));
   auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
   xml->ReadFromInputStringOn();
-  message.erase(0, 9);
+  message.erase(0, static_cast<size_t>(at - message.data()) + names.size());
   xml->SetInputString(message); // (a copy: the reader keeps its own)
   std::string().swap(message);
   std::string problem;
   vtkPolyData* input = updateReader(xml, problem);
+  const char* nameAt = names.data();
+  if (input && !restoreNames(input, nameAt, names.data() + names.size()))
+  {
+    input = nullptr;
+    problem = "its array names did not come back";
+  }
   if (!input)
   {
     std::cerr << "ebremesh: cannot read " << path << ": what VTK's reader made of it is not a valid surface ("

@@ -56,7 +56,9 @@ void printCannot(const char* what, const std::string& path, const MessageLog& lo
  * - Legacy VTK, PLY, STL and OBJ files are checked first (ebremeshFileCheck.h): what VTK's readers
  *   would trust (counts, indices, a header's layout) is checked against the file.
  * - VTK's reader then runs in a child process, which sends the surface back as a raw binary VTK XML
- *   document, read here by a vtkXMLPolyDataReader (then `reader`). A file that still crashes or
+ *   document (with the array and component names beside it: VTK's XML writer does not escape them),
+ *   read here by a vtkXMLPolyDataReader; `reader` then holds a copy of its output. Arrays lose their
+ *   information keys, and a char array comes back as signed char. A file that still crashes or
  *   aborts VTK's reader is refused ("... VTK's reader crashed on it (signal 11, ...)"); the tool
  *   goes on. Where no process can be made, the reader runs here.
  * - A reader's error or warning, or a VTK generic warning while it reads, is a failure.

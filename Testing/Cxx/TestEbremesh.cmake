@@ -132,4 +132,18 @@ file(READ "${WORK}/in_process.obj" in_process)
 if(NOT via_child STREQUAL in_process)
   message(FATAL_ERROR "the output differs when VTK's reader runs in the tool's own process")
 endif()
+# array names with & " < (valid in a legacy file; VTK's XML writer would write them unescaped into
+# the document that comes back from the reading process) survive, as they do read in-process
+file(WRITE "${WORK}/names.vtk" "# vtk DataFile Version 4.2\nnames\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\nPOINT_DATA 4\nSCALARS a&b\"<c float 1\nLOOKUP_TABLE default\n0 1 2 3\nFIELD FieldData 1\nx&amp;<y 1 4 float\n5 6 7 8\n")
+foreach(mode 0 1)
+  expect_exit(0 "${CMAKE_COMMAND}" -E env EBREMESH_READ_IN_PROCESS=${mode} "${EBREMESH}" "${WORK}/names.vtk"
+    "${WORK}/names_${mode}.vtk" --quiet)
+  file(READ "${WORK}/names_${mode}.vtk" names_out)
+  foreach(name "a&b%22<c" "x&amp;<y") # (the legacy writer encodes the quote)
+    string(FIND "${names_out}" "${name}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "the array ${name} is not in the output (EBREMESH_READ_IN_PROCESS=${mode})")
+    endif()
+  endforeach()
+endforeach()
 message(STATUS "ebremesh CLI: all checks passed")
