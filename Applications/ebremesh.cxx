@@ -34,6 +34,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -358,6 +359,15 @@ bool writeSurface(vtkPolyData* output, const std::string& path, const std::strin
   {
     std::cerr << "ebremesh: cannot write " << path << ": " << why << "\n";
     return false;
+  }
+  std::unique_ptr<XmlSafeNames> safeNames; // (VTK's XML writer writes names unescaped)
+  if (format == "vtp")
+  {
+    safeNames.reset(new XmlSafeNames(output));
+    if (safeNames->NotUtf8Names > 0)
+      std::cerr << "ebremesh: warning: " << safeNames->NotUtf8Names
+                << " array name(s) are not UTF-8 text, which a .vtp file cannot hold: written with '?' for "
+                   "those bytes (.vtk keeps them)\n";
   }
   MessageLog log;
   log.watch(writer);

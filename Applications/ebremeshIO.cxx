@@ -526,6 +526,96 @@ vtkPolyData* readInChildProcess(const std::string& path, vtkSmartPointer<vtkAlgo
 }
 } // namespace
 
+namespace
+{
+// `name` as XML attribute text: & < > " ' as entities, each byte of an invalid UTF-8 sequence as '?'
+// (`notUtf8` then true; so are control characters, which XML does not allow either).
+std::string xmlAttributeText(const std::string& name, bool& notUtf8)
+{
+  std::string out;
+  const auto* b = reinterpret_cast<const unsigned char*>(name.data());
+  const size_t n = name.size();
+  for (size_t i = 0; i < n;)
+  {
+    const unsigned char c = b[i];
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool valid = len > 0 && i + len <= n && !(c == 0xC0 || c == 0xC1 || c > 0xF4);
+    for (size_t k = 1; valid && k < len; ++k)
+      valid = (b[i + k] & 0xC0) == 0x80;
+    if (valid && len == 3 && ((c == 0xE0 && b[i + 1] < 0xA0) || (c == 0xED && b[i + 1] >= 0xA0)))
+      valid = false; // (overlong, or a UTF-16 surrogate)
+    if (valid && len == 4 && ((c == 0xF0 && b[i + 1] < 0x90) || (c == 0xF4 && b[i + 1] >= 0x90)))
+      valid = false;
+    if (valid && len == 1 && c < 0x20 && c != '\t' && c != '\n' && c != '\r')
+      valid = false; // (control characters are no XML)
+    if (!valid)
+    {
+      out.push_back('?');
+      notUtf8 = true;
+      ++i;
+      continue;
+    }
+    switch (c)
+    {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out.append(name, i, len);
+    }
+    i += len;
+  }
+  return out;
+}
+} // namespace
+
+struct XmlSafeNames::Saved
+{
+  vtkSmartPointer<vtkAbstractArray> Array;
+  int Component; // -1: the array's name
+  std::string Name;
+};
+
+XmlSafeNames::XmlSafeNames(vtkPolyData* surface)
+  : Restore(new std::vector<Saved>)
+{
+  forEachArray(surface, [&](vtkAbstractArray* a) {
+    bool notUtf8 = false;
+    if (a->GetName())
+    {
+      const std::string name = a->GetName(), text = xmlAttributeText(name, notUtf8);
+      if (text != name)
+      {
+        this->Restore->push_back({ a, -1, name });
+        a->SetName(text.c_str());
+      }
+    }
+    if (a->HasAComponentName())
+      for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+        if (const char* c = a->GetComponentName(k))
+        {
+          const std::string name = c, text = xmlAttributeText(name, notUtf8);
+          if (text != name)
+          {
+            this->Restore->push_back({ a, k, name });
+            a->SetComponentName(k, text.c_str());
+          }
+        }
+    this->NotUtf8Names += notUtf8 ? 1 : 0;
+  });
+}
+
+XmlSafeNames::~XmlSafeNames()
+{
+  for (const Saved& s : *this->Restore)
+    if (s.Component < 0)
+      s.Array->SetName(s.Name.c_str());
+    else
+      s.Array->SetComponentName(s.Component, s.Name.c_str());
+  delete this->Restore;
+}
+
 void printCannot(const char* what, const std::string& path, const MessageLog& log)
 {
   std::cerr << "ebremesh: cannot " << what << " " << path;

@@ -48,6 +48,26 @@ vtkSmartPointer<vtkAlgorithm> geometryIO(
 void printCannot(const char* what, const std::string& path, const MessageLog& log);
 
 /**
+ * While it lives, the array and component names of `surface` are written so that VTK 9.2's XML
+ * writer, which writes them unescaped, makes a readable file: & < > " ' as character entities
+ * (the XML reader turns them back), and bytes that are not UTF-8, or control characters, as '?'
+ * (counted in `NotUtf8Names`: those names do not come back as they were). Restores the names when it goes.
+ */
+class XmlSafeNames
+{
+public:
+  explicit XmlSafeNames(vtkPolyData* surface);
+  ~XmlSafeNames();
+  XmlSafeNames(const XmlSafeNames&) = delete;
+  XmlSafeNames& operator=(const XmlSafeNames&) = delete;
+  int NotUtf8Names = 0;
+
+private:
+  struct Saved;
+  std::vector<Saved>* Restore;
+};
+
+/**
  * Reads the surface of `path` with a reader for `format` (vtp, vtk, ply, stl, obj), made into
  * `reader`: the surface is the reader's output, so the caller keeps the reader for as long as it
  * uses the surface. Null, with the message printed ("ebremesh: cannot read PATH: why"), where the
