@@ -32,5 +32,6 @@ export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_retur
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$here/scripts/sanitizers/lsan.supp:print_suppressions=1"
 cd "$build"
-# -j 1 as in run-tests.sh; timeouts of the slowest tests grow about tenfold under the sanitizers.
+# -j 1 as in run-tests.sh. Tests run up to some twenty times slower instrumented: the tree scales the
+# TIMEOUT of every test by ten (Testing/CMakeLists.txt), and --timeout covers tests without one.
 ctest --output-on-failure --no-tests=error -LE soak -j 1 --timeout 3000

@@ -70,3 +70,4 @@ target_link_libraries(TestCrossings PRIVATE ErrorBoundedRemesh::Filters Eigen3::
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOXML VTK::IOPLY VTK::IOGeometry)
 add_test(NAME robust.crossings COMMAND TestCrossings "${ebr_data}")
 set_tests_properties(robust.crossings PROPERTIES LABELS "robust" TIMEOUT 600)
+ebr_scale_test_timeouts()

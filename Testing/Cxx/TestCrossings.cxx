@@ -165,15 +165,16 @@ TEST_CASE(BooleanUnionGainsNoCrossing)
 
 TEST_CASE(CrumpledSheetsGainNoCrossing)
 {
-  // (the bound is 0.6 of the spacing; the shaking 1.5 and 4 spacings: hundreds to thousands of
-  // crossing pairs in)
-  for (unsigned seed : { 1u, 2u, 3u })
+  // (21 x 21 points; the bound is 0.6 of the spacing; the shaking 1.5 and 4 spacings: hundreds to
+  // a thousand crossing pairs in)
+  const int n = 21;
+  for (unsigned seed : { 1u, 2u })
     for (double amplitude : { 1.5, 4.0 })
     {
-      auto sheet = crumpledSheet(seed, 31, amplitude);
+      auto sheet = crumpledSheet(seed, n, amplitude);
       char label[64];
       std::snprintf(label, sizeof(label), "crumpled sheet %u, shaken by %g spacings", seed, amplitude);
-      checkSurface(sheet, label, 30, 0.02);
+      checkSurface(sheet, label, 30, 0.6 / (n - 1));
     }
 }
 

@@ -96,3 +96,4 @@ if(EBR_SANITIZE)
     APPEND PROPERTY ENVIRONMENT_MODIFICATION
     "LD_PRELOAD=set:${ebr_asan_runtime}" "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
+ebr_scale_test_timeouts()

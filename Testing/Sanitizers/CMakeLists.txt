@@ -10,3 +10,4 @@ foreach(mode_report IN ITEMS "leak|LeakSanitizer: detected memory leaks"
   set_tests_properties(sanitizer.canary.${mode} PROPERTIES LABELS "sanitizer"
     PASS_REGULAR_EXPRESSION "${report}" TIMEOUT 60)
 endforeach()
+ebr_scale_test_timeouts()
