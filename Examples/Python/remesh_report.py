@@ -67,16 +67,21 @@ def triangles_of(pd):
     return pts, vtk_to_numpy(t.GetPolys().GetConnectivityArray()).reshape(-1, 3)
 
 
-def face_min_angles(pts, conn):
-    """The smallest corner angle (degrees) of each triangle."""
-    p = pts[conn]
+def corner_angles(pts, conn):
+    """The corner angles (degrees) of the triangles conn (n x 3 point ids): a 3 x n array."""
+    p = pts[conn]  # (n, 3, 3)
     out = []
     for i in range(3):
         u = p[:, (i + 1) % 3] - p[:, i]
         v = p[:, (i + 2) % 3] - p[:, i]
         c = np.einsum("ij,ij->i", u, v) / (np.linalg.norm(u, axis=1) * np.linalg.norm(v, axis=1))
         out.append(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
-    return np.min(np.stack(out), axis=0)
+    return np.stack(out)
+
+
+def face_min_angles(pts, conn):
+    """The smallest corner angle (degrees) of each triangle."""
+    return np.min(corner_angles(pts, conn), axis=0)
 
 
 def crease_segments(pd):
@@ -140,22 +145,7 @@ def draw_surface(ax, pts, conn, angles, creases, target, title, limit, view):
 
 def triangle_angles(pd):
     """All corner angles (degrees) of the triangles of pd, as one array."""
-    tri = vtkTriangleFilter()
-    tri.SetInputData(pd)
-    tri.PassVertsOff()
-    tri.PassLinesOff()
-    tri.Update()
-    t = tri.GetOutput()
-    pts = vtk_to_numpy(t.GetPoints().GetData()).astype(float)
-    conn = vtk_to_numpy(t.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-    p = pts[conn]  # (n, 3, 3)
-    out = []
-    for i in range(3):
-        u = p[:, (i + 1) % 3] - p[:, i]
-        v = p[:, (i + 2) % 3] - p[:, i]
-        c = np.einsum("ij,ij->i", u, v) / (np.linalg.norm(u, axis=1) * np.linalg.norm(v, axis=1))
-        out.append(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
-    return np.concatenate(out)
+    return corner_angles(*triangles_of(pd)).ravel()
 
 
 def main():
