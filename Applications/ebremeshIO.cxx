@@ -195,11 +195,13 @@ vtkPolyData* readHere(const std::string& path, vtkAlgorithm* reader)
   return input;
 }
 
-// EBREMESH_READ_IN_PROCESS=1 runs VTK's readers in the tool's own process (for exploratory fuzzing:
-// a reader's crash is then a crash the fuzzer reports, and shows what the checks still miss).
-bool readsInProcess()
+// True if the environment variable `name` is set to something other than "" or "0": the testing
+// switches EBREMESH_READ_IN_PROCESS (VTK's readers in the tool's own process, for exploratory
+// fuzzing: a reader's crash is then a crash the fuzzer reports, and shows what the checks still
+// miss) and EBREMESH_UNCHECKED_READ (no checks before the reader).
+bool environmentSwitch(const char* name)
 {
-  const char* v = std::getenv("EBREMESH_READ_IN_PROCESS");
+  const char* v = std::getenv(name);
   return v && *v && std::string(v) != "0";
 }
 
@@ -578,7 +580,6 @@ struct XmlSafeNames::Saved
 };
 
 XmlSafeNames::XmlSafeNames(vtkPolyData* surface)
-  : Restore(new std::vector<Saved>)
 {
   forEachArray(surface, [&](vtkAbstractArray* a) {
     bool notUtf8 = false;
@@ -587,7 +588,7 @@ XmlSafeNames::XmlSafeNames(vtkPolyData* surface)
       const std::string name = a->GetName(), text = xmlAttributeText(name, notUtf8);
       if (text != name)
       {
-        this->Restore->push_back({ a, -1, name });
+        this->Restore.push_back({ a, -1, name });
         a->SetName(text.c_str());
       }
     }
@@ -598,7 +599,7 @@ XmlSafeNames::XmlSafeNames(vtkPolyData* surface)
           const std::string name = c, text = xmlAttributeText(name, notUtf8);
           if (text != name)
           {
-            this->Restore->push_back({ a, k, name });
+            this->Restore.push_back({ a, k, name });
             a->SetComponentName(k, text.c_str());
           }
         }
@@ -608,12 +609,11 @@ XmlSafeNames::XmlSafeNames(vtkPolyData* surface)
 
 XmlSafeNames::~XmlSafeNames()
 {
-  for (const Saved& s : *this->Restore)
+  for (const Saved& s : this->Restore)
     if (s.Component < 0)
       s.Array->SetName(s.Name.c_str());
     else
       s.Array->SetComponentName(s.Component, s.Name.c_str());
-  delete this->Restore;
 }
 
 void printCannot(const char* what, const std::string& path, const MessageLog& log)
@@ -637,8 +637,7 @@ vtkPolyData* readSurface(
     : format == "stl"                 ? &checkStlFile
     : format == "obj"                 ? &checkObjFile
                                       : nullptr;
-  const char* unchecked = std::getenv("EBREMESH_UNCHECKED_READ");
-  if (check && !(unchecked && *unchecked && std::string(unchecked) != "0"))
+  if (check && !environmentSwitch("EBREMESH_UNCHECKED_READ"))
   {
     const std::string problem = check(path);
     if (!problem.empty())
@@ -659,7 +658,7 @@ vtkPolyData* readSurface(
     std::cerr << "ebremesh: cannot read " << path << ": " << why << "\n";
     return nullptr;
   }
-  if (readsInProcess())
+  if (environmentSwitch("EBREMESH_READ_IN_PROCESS"))
     return readHere(path, reader);
   return readInChildProcess(path, reader);
 }

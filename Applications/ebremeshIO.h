@@ -64,7 +64,7 @@ public:
 
 private:
   struct Saved;
-  std::vector<Saved>* Restore;
+  std::vector<Saved> Restore; // (Saved is complete where the members are defined)
 };
 
 /**
