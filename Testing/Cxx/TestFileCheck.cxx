@@ -65,6 +65,25 @@ bool checkAndRead(const std::string& bytes)
   return accepted;
 }
 
+// A copy of `base` with 1 to maxEdits edits at random places: where rng() % insertOneIn is 0 one of
+// `words` is inserted, otherwise the byte there becomes byte(rng).
+template <size_t W, class Byte>
+std::string editedCopy(const std::string& base, std::mt19937& rng, unsigned maxEdits, unsigned insertOneIn,
+  const char* const (&words)[W], Byte byte)
+{
+  std::string bytes = base;
+  const int edits = 1 + static_cast<int>(rng() % maxEdits);
+  for (int e = 0; e < edits; ++e)
+  {
+    const size_t at = rng() % bytes.size();
+    if (rng() % insertOneIn == 0)
+      bytes.insert(at, words[rng() % W]);
+    else
+      bytes[at] = byte(rng);
+  }
+  return bytes;
+}
+
 std::string asciiCopy(const std::string& binaryPath)
 {
   vtkNew<vtkPLYReader> r;
@@ -383,19 +402,10 @@ TEST_CASE(BrokenLegacyFilesNeverCrashTheReader)
       for (size_t cut = 0; cut < full.size(); cut += 1 + full.size() / 300)
         checkAndReadLegacy(full.substr(0, cut));
       for (int k = 0; k < 400; ++k)
-      {
-        std::string bytes = full;
-        const int edits = 1 + static_cast<int>(rng() % 6);
-        for (int e = 0; e < edits; ++e)
-        {
-          const size_t at = rng() % bytes.size();
-          if (rng() % 3 == 0)
-            bytes.insert(at, words[rng() % (sizeof(words) / sizeof(words[0]))]);
-          else
-            bytes[at] = static_cast<char>(rng() & 0xff);
-        }
-        accepted += checkAndReadLegacy(bytes) ? 1 : 0;
-      }
+        accepted += checkAndReadLegacy(editedCopy(full, rng, 6, 3, words,
+                      [](std::mt19937& r) { return static_cast<char>(r() & 0xff); }))
+          ? 1
+          : 0;
       CHECK(accepted < 400);
     }
   std::remove(LegacyScratch.c_str());
@@ -453,19 +463,10 @@ TEST_CASE(BrokenObjFilesNeverCrashTheReader)
   const char* words[] = { "f ", "/", "//", "-", "9", "vt 1 1\n", "vn 0 0 1\n", "\\\n", "usemtl x\n", "\n" };
   int accepted = 0;
   for (int k = 0; k < 1500; ++k)
-  {
-    std::string bytes = ObjFile;
-    const int edits = 1 + static_cast<int>(rng() % 5);
-    for (int e = 0; e < edits; ++e)
-    {
-      const size_t at = rng() % bytes.size();
-      if (rng() % 2 == 0)
-        bytes.insert(at, words[rng() % (sizeof(words) / sizeof(words[0]))]);
-      else
-        bytes[at] = "0123456789/- \nfvtl"[rng() % 19];
-    }
-    accepted += checkAndReadObj(bytes) ? 1 : 0;
-  }
+    accepted += checkAndReadObj(editedCopy(ObjFile, rng, 5, 2, words,
+                  [](std::mt19937& r) { return "0123456789/- \nfvtl"[r() % 19]; }))
+      ? 1
+      : 0;
   CHECK(accepted > 0 && accepted < 1500);
 }
 
