@@ -140,6 +140,15 @@ def crease_edges(points, tris):
     return out
 
 
+def check_lines_are_edges(name, lines, tris):
+    """Every segment of the crease lines is an edge of the triangles."""
+    edges = set()
+    for t in tris:
+        for k in range(3):
+            edges.add(tuple(sorted((t[k], t[(k + 1) % 3]))))
+    check(all(tuple(sorted(e)) in edges for e in lines), "%s: crease lines are triangle edges" % name)
+
+
 def as_lines(points, edges):
     pts = vtkPoints()
     pts.SetDataTypeToDouble()
@@ -235,11 +244,7 @@ def run_case(name, pd):
     corners = [v for v, n in degree.items() if n != 2]
     have = set(opoints)
     check(all(points[v] in have for v in corners), "%s: all %d corners are output points" % (name, len(corners)))
-    edges_out = set()
-    for t in otris:
-        for k in range(3):
-            edges_out.add(tuple(sorted((t[k], t[(k + 1) % 3]))))
-    check(all(tuple(sorted(e)) in edges_out for e in lines_out), "%s: crease lines are triangle edges" % name)
+    check_lines_are_edges(name, lines_out, otris)
     angle = min_angle(opoints, otris)
     check(f.GetReachedMinimumAngle() and angle >= THETA - 1e-9, "%s: every angle >= %g (%.3f)" % (name, THETA, angle))
     d1 = surface_samples_distance(opoints, otris, pd)
@@ -365,11 +370,7 @@ def run_marked_lines(seed):
     have = set(opoints)
     ends = [points[l[0]] for l in lines] + [points[l[-1]] for l in lines] + [points[lines[0][len(lines[0]) // 2]]]
     check(all(p in have for p in ends), "%s: the lines' ends and their crossing are output points" % name)
-    edges_out = set()
-    for t in otris:
-        for k in range(3):
-            edges_out.add(tuple(sorted((t[k], t[(k + 1) % 3]))))
-    check(all(tuple(sorted(e)) in edges_out for e in lines_out), "%s: crease lines are triangle edges" % name)
+    check_lines_are_edges(name, lines_out, otris)
     angle = min_angle(opoints, otris)
     check(angle >= THETA - 1e-9, "%s: every angle >= %g (%.3f)" % (name, THETA, angle))
     d1 = surface_samples_distance(opoints, otris, pd)
