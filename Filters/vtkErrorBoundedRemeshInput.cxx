@@ -320,15 +320,12 @@ vtkIdType weldDuplicatePoints(Surface& surface)
   for (vtkIdType i = 0; i < np; ++i)
     if (surface.Used[i])
       order.push_back(static_cast<int>(i));
+  // (lexicographic by coordinates; the weld sorts by it, ties by id, and the lines' points search it)
+  auto before = [](const ebr::Vec3& p, const ebr::Vec3& q) {
+    return p[0] != q[0] ? p[0] < q[0] : (p[1] != q[1] ? p[1] < q[1] : p[2] < q[2]);
+  };
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const ebr::Vec3 &p = pts[a], &q = pts[b];
-    if (p[0] != q[0])
-      return p[0] < q[0];
-    if (p[1] != q[1])
-      return p[1] < q[1];
-    if (p[2] != q[2])
-      return p[2] < q[2];
-    return a < b;
+    return before(pts[a], pts[b]) || (pts[a] == pts[b] && a < b);
   });
   std::vector<int> rep(static_cast<size_t>(np));
   std::iota(rep.begin(), rep.end(), 0);
@@ -347,10 +344,8 @@ vtkIdType weldDuplicatePoints(Surface& surface)
   std::vector<int> lineRep(rep);
   for (const auto& [v, x] : surface.LineOnlyPoints)
   {
-    const auto at = std::lower_bound(order.begin(), order.end(), x, [&](int a, const ebr::Vec3& q) {
-      const ebr::Vec3& p = pts[a];
-      return p[0] != q[0] ? p[0] < q[0] : (p[1] != q[1] ? p[1] < q[1] : p[2] < q[2]);
-    });
+    const auto at =
+      std::lower_bound(order.begin(), order.end(), x, [&](int a, const ebr::Vec3& q) { return before(pts[a], q); });
     if (at != order.end() && pts[*at] == x)
       lineRep[v] = rep[*at];
   }
